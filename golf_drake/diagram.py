@@ -58,7 +58,7 @@ class DiagramConfig:
     """
 
     time_step: float = 2.5e-4
-    tracking_hz: float = 120.0
+    tracking_hz: float = 400.0
     tracking_zeta: float = 1.0
     hand_force_stiffness: float = 5.0e4
     hand_torque_stiffness: float = 2.0e3
@@ -69,6 +69,8 @@ class DiagramConfig:
     hand_damping_ratio: float = 0.5
     n_segments: int = 15
     with_ball: bool = True
+    # The EnergyAudit system (energy and vertical-momentum balance) in the loop.
+    energy_audit: bool = True
 
     def __post_init__(self):
         require(0 < self.time_step <= 2e-3, f"time_step must be within (0, 2 ms], got {self.time_step!r} s")
@@ -89,6 +91,7 @@ class SwingDiagram:
     bushings: dict = field(default_factory=dict)
     loggers: dict = field(default_factory=dict)
     joint_power: object = None  # the JointPower analysis system
+    energy_audit: object = None  # the EnergyAudit analysis system (or None)
     dof_index: dict = field(default_factory=dict)
 
 
@@ -109,6 +112,7 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
     subject = trial.to_subject()
     spec = club if isinstance(club, ClubSpec) else ClubSpec.load(club or trial.club)
     golfer = GolferModel.build(subject)
+    trial.validate(dof_names=golfer.dof_names())  # every model coordinate present, nothing else
     gains = golfer_gains(golfer, frequency_hz=cfg.tracking_hz, damping_ratio=cfg.tracking_zeta)
     club_model = ClubModel.build(spec, cfg.n_segments)
 
@@ -199,6 +203,7 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
     Q = np.column_stack([trial.q[col_of[int(i)]].to_numpy() for i in sel])  # instance position order
     q_spline = PiecewisePolynomial.CubicWithContinuousSecondDerivatives(
         trial.time, Q.T, np.zeros(Q.shape[1]), np.zeros(Q.shape[1]))
+    _check_feet_on_ground(plant, gi, golfer, trial, q_spline)
     # Desired state [q; v] for the actuated joints, in actuator order.
     from pydrake.systems.primitives import MatrixGain
     nu_g = plant.num_actuated_dofs(gi)
@@ -238,9 +243,7 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
         p_HF = spec.face_center - np.array([0.0, 0.0, spec.shaft_length])
         impact = builder.AddSystem(BallImpact(plant, head, ball, p_HF, spec.face_normal, BALL_RADIUS, BALL_MASS))
         impact.set_name("ball_impact")
-        builder.Connect(plant.get_body_poses_output_port(), impact.GetInputPort("body_poses"))
-        builder.Connect(plant.get_body_spatial_velocities_output_port(),
-                        impact.GetInputPort("body_spatial_velocities"))
+        builder.Connect(plant.get_state_output_port(), impact.GetInputPort("state"))
         builder.Connect(impact.GetOutputPort("spatial_forces"), plant.get_applied_spatial_force_input_port())
     # Club kinematics in the paper's club frame (Table 2 quantities).
     from .systems.club_kinematics import ClubKinematics
@@ -272,7 +275,7 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
     builder.Connect(plant.get_net_actuation_output_port(), hand_forces.GetInputPort("actuation"))
     builder.Connect(plant.get_body_spatial_velocities_output_port(), hand_forces.GetInputPort("body_spatial_velocities"))
     loggers = {}
-    for port in ("lead", "trail"):
+    for port in ("lead", "trail", "lead_cop", "trail_cop"):
         loggers[f"grf.{port}"] = builder.AddSystem(VectorLogSink(3, publish_period=1 / 1000))
         builder.Connect(grf.GetOutputPort(port), loggers[f"grf.{port}"].get_input_port())
     for port in ("lead_force", "trail_force", "lead_torque", "trail_torque", "club_force", "club_torque",
@@ -291,6 +294,24 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
     for port in ("torque", "power", "work"):
         loggers[port] = builder.AddSystem(VectorLogSink(len(driven), publish_period=1 / 1000))
         builder.Connect(joint_power.GetOutputPort(port), loggers[port].get_input_port())
+    audit = None
+    if cfg.energy_audit:
+        from .systems.energy_audit import EnergyAudit
+        audit = builder.AddSystem(EnergyAudit(plant, gi, ci, cfg.time_step, bushings=list(bushings.values()),
+                                              ball_body=ball, with_impact=impact is not None))
+        audit.set_name("energy_audit")
+        builder.Connect(plant.get_state_output_port(), audit.GetInputPort("state"))
+        builder.Connect(plant.get_net_actuation_output_port(), audit.GetInputPort("actuation"))
+        builder.Connect(plant.get_generalized_contact_forces_output_port(gi), audit.GetInputPort("contact_golfer"))
+        builder.Connect(plant.get_generalized_contact_forces_output_port(ci), audit.GetInputPort("contact_club"))
+        builder.Connect(grf.GetOutputPort("total"), audit.GetInputPort("grf_total"))
+        if impact is not None:
+            builder.Connect(impact.GetOutputPort("spatial_forces"), audit.GetInputPort("impact_forces"))
+            builder.Connect(impact.GetOutputPort("impact"), audit.GetInputPort("impact"))
+        for port, period in (("work", 1 / 1000), ("energy", 1 / 1000), ("vertical_balance", cfg.time_step)):
+            loggers[f"audit.{port}"] = builder.AddSystem(VectorLogSink(audit.GetOutputPort(port).size(),
+                                                                       publish_period=period))
+            builder.Connect(audit.GetOutputPort(port), loggers[f"audit.{port}"].get_input_port())
     loggers["state"] = builder.AddSystem(VectorLogSink(plant.num_multibody_states(), publish_period=1 / 1000))
     builder.Connect(plant.get_state_output_port(), loggers["state"].get_input_port())
     loggers["actuation"] = builder.AddSystem(VectorLogSink(plant.num_actuated_dofs(), publish_period=1 / 1000))
@@ -301,7 +322,34 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
     diagram = builder.Build()
     return SwingDiagram(diagram=diagram, plant=plant, scene_graph=scene_graph, golfer=gi, club=ci, trial=trial,
                         config=cfg, q_spline=q_spline, bushings=bushings, loggers=loggers, joint_power=joint_power,
+                        energy_audit=audit,
                         dof_index={n: plant.GetJointByName(n, gi).position_start() for n in names})
+
+
+FEET_MAX_DEPTH = 0.05  # m: deeper than this under the ground is a bad trial, not compliance (sink 5 mm)
+
+
+def _check_feet_on_ground(plant, gi, golfer: GolferModel, trial: Trial, q_spline) -> None:
+    """Raise InputError if the trial's pose puts a sole more than
+    FEET_MAX_DEPTH under the ground (z = 0) at any sample."""
+    from .errors import InputError
+    from .golfer import CONTACT_SPHERE_RADIUS
+    pc = plant.CreateDefaultContext()
+    feet = [(side, plant.GetBodyByName(f"foot_{side}", gi), np.array(golfer.bodies[f"foot_{side}"].contact_points))
+            for side in "lr"]
+    worst = (0.0, None, None)
+    for t in trial.time:
+        plant.SetPositions(pc, gi, q_spline.value(t).ravel())
+        for side, body, pts in feet:
+            X = plant.EvalBodyPoseInWorld(pc, body)
+            z = (X.rotation().matrix() @ pts.T)[2] + X.translation()[2] - CONTACT_SPHERE_RADIUS
+            if z.min() < worst[0]:
+                worst = (float(z.min()), side, float(t))
+    if worst[0] < -FEET_MAX_DEPTH:
+        foot = {"l": "left", "r": "right"}[worst[1]]
+        raise InputError(f"trial {trial.name!r}: at t = {worst[2]:.3f} s the pose puts the {foot} sole "
+                         f"{100 * -worst[0]:.1f} cm under the ground (more than {100 * FEET_MAX_DEPTH:g} cm; "
+                         f"check pelvis_tz and the leg angles)")
 
 
 def initial_context(sd: SwingDiagram, t0: Optional[float] = None):
@@ -329,6 +377,8 @@ def initial_context(sd: SwingDiagram, t0: Optional[float] = None):
         p_ball = np.array(sd.trial.ball_position, float)
         p_ball[2] = max(p_ball[2], BALL_RADIUS)
         plant.SetFreeBodyPose(pc, plant.GetBodyByName("ball", sd.club), RT(p_ball))
+    if sd.energy_audit is not None:
+        sd.energy_audit.initialize_state(sd.energy_audit.GetMyMutableContextFromRoot(ctx))
     return ctx
 
 

@@ -64,7 +64,8 @@ def _frame(sd, sim) -> tuple[pd.DataFrame, dict]:
            "hands.club_torque": ("N m", ("alpha", "beta", "gamma")),
            "hands.club_force": ("N", ("x", "y", "z")),
            "hands.lead_force": ("N", ("x", "y", "z")), "hands.trail_force": ("N", ("x", "y", "z")),
-           "grf.lead": ("N", ("x", "y", "z")), "grf.trail": ("N", ("x", "y", "z"))}
+           "grf.lead": ("N", ("x", "y", "z")), "grf.trail": ("N", ("x", "y", "z")),
+           "grf.lead_cop": ("m", ("x", "y", "z")), "grf.trail_cop": ("m", ("x", "y", "z"))}
     for name, (unit, comps) in vec.items():
         tt, d = _log(sd, sim, name)
         for i, c in enumerate(comps):
@@ -204,8 +205,10 @@ def simulate(trial: Trial | str, out_dir, config: DiagramConfig | None = None, t
     down = (t >= tr.events["top"]) & (t <= t_imp)
     if down.any():
         summary["hand_load_split_lead"] = float(lf[down].mean() / (lf[down].mean() + trf[down].mean()))
+    summary.update(_audits(sd, sim, tr, df, t_imp, summary.get("impact")))
     out = Path(out_dir)
     if html and meshcat is not None:
+        _add_traces(meshcat, sd, sim, df)
         meshcat.StopRecording()
         meshcat.PublishRecording()
         write_text_atomic(out / "swing.html", meshcat.StaticHtml())
@@ -216,6 +219,95 @@ def simulate(trial: Trial | str, out_dir, config: DiagramConfig | None = None, t
     write_text_atomic(out / "summary.json", json.dumps(summary, indent=1) + "\n")
     write_text_atomic(out / "summary.md", summary_markdown(summary))
     return summary
+
+
+GRF_ARROW_M_PER_N = 0.5 / 1000.0  # arrow length per newton (0.5 m per kN)
+
+
+def _add_traces(meshcat, sd, sim, df) -> None:
+    """Into the Meshcat recording: the club head's path as a line, and an
+    arrow per foot for its ground reaction force at its centre of pressure,
+    animated at the recording's frame rate."""
+    from pydrake.geometry import Cylinder, Rgba
+    from pydrake.math import RigidTransform, RotationMatrix
+    t = df["time"].to_numpy()
+    # Head path: the head CG from the logged state, every millisecond.
+    plant = sd.plant
+    pc = plant.CreateDefaultContext()
+    ts, xs = _log(sd, sim, "state")
+    head = plant.GetBodyByName("club_head", sd.club)
+    pts = []
+    for k in range(0, len(ts), 2):
+        plant.SetPositionsAndVelocities(pc, xs[:, k])
+        pts.append(plant.EvalBodyPoseInWorld(pc, head).translation())
+    meshcat.SetLine("/traces/head_path", np.array(pts).T, 2.0, Rgba(0.9, 0.2, 0.1, 1.0))
+    fps = 64.0
+    for side, color in (("lead", Rgba(0.1, 0.4, 0.9, 0.9)), ("trail", Rgba(0.1, 0.7, 0.3, 0.9))):
+        path = f"/traces/grf_{side}"
+        # path (at the CoP, z along the force) / s (scaled to the force) / arrow (unit length).
+        meshcat.SetObject(f"{path}/s/arrow", Cylinder(0.012, 1.0), color)
+        meshcat.SetTransform(f"{path}/s/arrow", RigidTransform([0.0, 0.0, 0.5]))
+        F = df[[f"grf.{side}.{c}" for c in "xyz"]].to_numpy()
+        P = df[[f"grf.{side}_cop.{c}" for c in "xyz"]].to_numpy()
+        for tf in np.arange(t[0], t[-1], 1.0 / fps):
+            k = min(int(np.searchsorted(t, tf)), len(t) - 1)
+            f = F[k]
+            n = float(np.linalg.norm(f))
+            if n < 1.0 or not np.all(np.isfinite(P[k])):
+                meshcat.SetProperty(path, "visible", False, tf)
+                continue
+            R = RotationMatrix.MakeFromOneVector(f / n, 2)
+            meshcat.SetTransform(path, RigidTransform(R, P[k]), tf)
+            meshcat.SetProperty(path, "visible", True, tf)
+            meshcat.SetProperty(f"{path}/s", "scale", [1.0, 1.0, n * GRF_ARROW_M_PER_N], tf)
+
+
+def _audits(sd, sim, tr, df, t_imp: float, impact: dict | None) -> dict:
+    """Energy audit, vertical momentum balance and foot loading, by phase."""
+    out = {}
+    t = df["time"].to_numpy()
+    t_top = tr.events["top"]
+    lead, trail = df["grf.lead.z"].to_numpy(), df["grf.trail.z"].to_numpy()
+    t_first = impact["first_contact_time"] if impact else t_imp
+    pre = (t >= tr.events["address"]) & (t < t_first)
+    post = t >= t_first
+    out["min_foot_grf_N"] = {"address_to_impact": {"lead": float(lead[pre].min()), "trail": float(trail[pre].min())}}
+    if post.any():
+        out["min_foot_grf_N"]["impact_to_end"] = {"lead": float(lead[post].min()), "trail": float(trail[post].min())}
+    if sd.energy_audit is None:
+        return out
+    from .systems.energy_audit import energy_balance
+
+    def sample(name, tt):
+        L = sd.loggers[name].FindLog(sim.get_context())
+        return L.data()[:, int(np.argmin(np.abs(L.sample_times() - tt)))]
+
+    def balance(ta, tb):
+        b = energy_balance(sample("audit.work", ta), sample("audit.work", tb),
+                           sample("audit.energy", ta), sample("audit.energy", tb))
+        b["window_s"] = [ta, tb]
+        return b
+
+    t_end = float(t[-1])
+    audit = {}
+    if t_first - 0.002 > t_top + 0.01:
+        audit["downswing"] = balance(t_top + 0.01, min(t_first - 0.001, t_end))
+    if impact and t_end > t_first + impact["contact_duration_s"] + 0.003:
+        b = balance(t_first - 0.001, t_first + impact["contact_duration_s"] + 0.002)
+        if impact.get("ball_speed_mps"):
+            from .diagram import BALL_MASS
+            b["residual_rel_ball_kinetic"] = b["residual_J"] / (0.5 * BALL_MASS * impact["ball_speed_mps"] ** 2)
+        audit["through_impact"] = b
+    out["energy_audit"] = audit
+    L = sd.loggers["audit.vertical_balance"].FindLog(sim.get_context())
+    tv, (grf, model) = L.sample_times(), L.data()
+    vb = {}
+    for label, m in (("address_to_impact", (tv > tr.events["address"]) & (tv < t_first)), ("impact_to_end", tv >= t_first)):
+        ok = m & (np.abs(model) > 1.0)
+        if ok.any():
+            vb[label] = float(np.max(np.abs(grf[ok] / model[ok] - 1.0)))
+    out["vertical_grf_balance_max_rel_error"] = vb
+    return out
 
 
 def summary_markdown(summary: dict) -> str:
@@ -233,6 +325,25 @@ def summary_markdown(summary: dict) -> str:
                   f"head speed {im['head_speed_at_contact_mps']:.2f} m/s"
                   + (f", ball speed {im['ball_speed_mps']:.2f} m/s, launch {im['launch_angle_deg']:.1f} deg, "
                      f"smash factor {im['smash_factor']:.3f}." if im.get("ball_speed_mps") else "."), ""]
+    ea = summary.get("energy_audit", {})
+    for label, b in ea.items():
+        w = b["work_J"]
+        lines += [f"Energy audit, {label.replace('_', ' ')} ({b['window_s'][0]:.3f}-{b['window_s'][1]:.3f} s): "
+                  f"joints {w['joints']:.1f} J + gravity {w['gravity']:.1f} J + contact {w['contact']:.2f} J + "
+                  f"impact {w['impact']:.2f} J - dissipated {w['dissipated']:.2f} J = Delta KE {b['delta_kinetic_J']:.1f} J"
+                  f" + Delta V_elastic {b['delta_elastic_J']:.2f} J, residual {b['residual_J']:.2f} J "
+                  + (f"({100 * b['residual_rel_ball_kinetic']:.1f} % of the ball's kinetic energy; the explicit "
+                     f"eq. 16 force over a contact of a few steps)." if "residual_rel_ball_kinetic" in b
+                     else f"({100 * b['residual_rel_delta_kinetic']:.2f} % of Delta KE)."), ""]
+    vb = summary.get("vertical_grf_balance_max_rel_error", {})
+    if vb:
+        lines += ["Vertical GRF against m (g + a_com,z), worst step: "
+                  + ", ".join(f"{k.replace('_', ' ')} {100 * v:.2f} %" for k, v in vb.items()) + ".", ""]
+    mf = summary.get("min_foot_grf_N", {})
+    if mf:
+        lines += ["Smallest vertical force on each foot: "
+                  + "; ".join(f"{k.replace('_', ' ')}: lead {v['lead']:.0f} N, trail {v['trail']:.0f} N"
+                              for k, v in mf.items()) + ".", ""]
     if "table2" in summary:
         lines += ["| quantity | units | this model | time rel. impact (s) | Table 2 average | Table 2 range |",
                   "|---|---|---|---|---|---|"]

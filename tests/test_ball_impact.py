@@ -29,8 +29,7 @@ def drop(v0, zeta, h=1e-6, T=4e-3):
     plant.Finalize()
     dut = b.AddSystem(BallImpact(plant, head, ball, face_center=[0, 0, 0], face_normal=[1, 0, 0],
                                  ball_radius=R_BALL, ball_mass=M_BALL, damping_ratio=zeta))
-    b.Connect(plant.get_body_poses_output_port(), dut.get_input_port(0))
-    b.Connect(plant.get_body_spatial_velocities_output_port(), dut.get_input_port(1))
+    b.Connect(plant.get_state_output_port(), dut.GetInputPort("state"))
     b.Connect(dut.get_output_port(0), plant.get_applied_spatial_force_input_port())
     log = b.AddSystem(VectorLogSink(3, publish_period=h))
     b.Connect(dut.get_output_port(1), log.get_input_port())

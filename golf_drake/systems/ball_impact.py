@@ -8,7 +8,9 @@ The paper sets "C to 5 %" without a formula; we read it as a damping ratio
 zeta = 0.05 of the contact linearised at the current compression:
 C(X) = 2 zeta sqrt(k(X) m), k(X) = dF/dX = e K X^(e-1), m the ball mass.
 
-Inputs: ``body_poses`` and ``body_spatial_velocities`` of the plant (abstract).
+Input: ``state``, the plant's state [q; v] (the head and ball kinematics come
+from a private plant context: cheaper per step than the plant's body-pose
+and velocity list ports).
 Outputs: ``spatial_forces`` (the forces on ball and head, for the plant's
 applied_spatial_force port) and ``impact`` = [F (N), X (m), dX/dt (m/s)].
 
@@ -49,12 +51,13 @@ class BallImpact(LeafSystem):
         self._m = float(ball_mass)
         self._face_r = float(face_radius)
         self._K, self._e, self._zeta = float(K), float(e), float(damping_ratio)
-        self.DeclareAbstractInputPort("body_poses", plant.get_body_poses_output_port().Allocate())
-        self.DeclareAbstractInputPort("body_spatial_velocities",
-                                      plant.get_body_spatial_velocities_output_port().Allocate())
+        self._plant = plant
+        self._head_body, self._ball_body = head_body, ball_body
+        self._pc = plant.CreateDefaultContext()
+        self._state = self.DeclareVectorInputPort("state", plant.num_multibody_states())
         self.DeclareAbstractOutputPort("spatial_forces", lambda: Value([ExternallyAppliedSpatialForce()]),
-                                       self._calc_forces)
-        self.DeclareVectorOutputPort("impact", 3, self._calc_impact)
+                                       self._calc_forces, prerequisites_of_calc={self._state.ticket()})
+        self.DeclareVectorOutputPort("impact", 3, self._calc_impact, prerequisites_of_calc={self._state.ticket()})
 
     def force(self, X: float, Xdot: float) -> float:
         """Eq. 16 force (N) for compression X (m) and its rate (m/s); 0 when apart."""
@@ -64,11 +67,15 @@ class BallImpact(LeafSystem):
         C = 2.0 * self._zeta * math.sqrt(k * self._m)
         return max(self._K * X ** self._e + C * Xdot, 0.0)
 
+    def _kinematics(self, context):
+        plant, pc = self._plant, self._pc
+        plant.SetPositionsAndVelocities(pc, self._state.Eval(context))
+        return (plant.EvalBodyPoseInWorld(pc, self._head_body), plant.EvalBodyPoseInWorld(pc, self._ball_body),
+                plant.EvalBodySpatialVelocityInWorld(pc, self._head_body),
+                plant.EvalBodySpatialVelocityInWorld(pc, self._ball_body))
+
     def _contact(self, context):
-        poses = self.get_input_port(0).Eval(context)
-        vels = self.get_input_port(1).Eval(context)
-        X_WH, X_WB = poses[int(self._head)], poses[int(self._ball)]
-        V_WH, V_WB = vels[int(self._head)], vels[int(self._ball)]
+        X_WH, X_WB, V_WH, V_WB = self._kinematics(context)
         n_W = X_WH.rotation().multiply(self._n_H)
         p_WF = X_WH.multiply(self._p_HF)
         c = X_WB.translation()
@@ -86,12 +93,12 @@ class BallImpact(LeafSystem):
 
     def _calc_forces(self, context, output):
         F, _, _, n_W, p_WC = self._contact(context)
-        poses = self.get_input_port(0).Eval(context)
+        plant, pc = self._plant, self._pc
         out = []
-        for body, sign in ((self._ball, 1.0), (self._head, -1.0)):
+        for body, sign in ((self._ball_body, 1.0), (self._head_body, -1.0)):
             f = ExternallyAppliedSpatialForce()
-            f.body_index = body
-            X_WB = poses[int(body)]
+            f.body_index = body.index()
+            X_WB = plant.EvalBodyPoseInWorld(pc, body)
             f.p_BoBq_B = X_WB.inverse().multiply(p_WC)
             f.F_Bq_W = SpatialForce(np.zeros(3), sign * F * n_W)
             out.append(f)

@@ -3,7 +3,9 @@
 Input: ``contact_results`` (the plant's ContactResults, abstract).
 Outputs: ``lead`` and ``trail``, the summed point-contact forces of the
 ground on each foot's sole spheres (a right-handed golfer's lead foot is the
-left one), and ``total`` their sum.
+left one), and ``total`` their sum; ``lead_cop`` and ``trail_cop``, each
+foot's centre of pressure on the ground (m, world; the vertical-force
+weighted mean of its contact points, NaN while the foot is unloaded).
 """
 
 from __future__ import annotations
@@ -24,17 +26,25 @@ class GroundReaction(LeafSystem):
                                                  plant.get_contact_results_output_port().Allocate())
         self.DeclareVectorOutputPort("lead", 3, lambda c, o: o.SetFromVector(self._forces(c)[0]))
         self.DeclareVectorOutputPort("trail", 3, lambda c, o: o.SetFromVector(self._forces(c)[1]))
-        self.DeclareVectorOutputPort("total", 3, lambda c, o: o.SetFromVector(sum(self._forces(c))))
+        self.DeclareVectorOutputPort("total", 3, lambda c, o: o.SetFromVector(sum(self._forces(c)[:2])))
+        self.DeclareVectorOutputPort("lead_cop", 3, lambda c, o: o.SetFromVector(self._forces(c)[2]))
+        self.DeclareVectorOutputPort("trail_cop", 3, lambda c, o: o.SetFromVector(self._forces(c)[3]))
 
     def _forces(self, context):
         cr = self._cr.Eval(context)
         f = {self._lead: np.zeros(3), self._trail: np.zeros(3)}
+        m = {self._lead: np.zeros(3), self._trail: np.zeros(3)}  # sum of f_z * contact point
         for i in range(cr.num_point_pair_contacts()):
             info = cr.point_pair_contact_info(i)
             a, b = info.bodyA_index(), info.bodyB_index()
             force_on_B = info.contact_force()
             if b in f and a == self._ground:
-                f[b] = f[b] + force_on_B
+                f_foot = force_on_B
             elif a in f and b == self._ground:
-                f[a] = f[a] - force_on_B
-        return f[self._lead], f[self._trail]
+                f_foot, b = -force_on_B, a
+            else:
+                continue
+            f[b] = f[b] + f_foot
+            m[b] = m[b] + f_foot[2] * info.contact_point()
+        cop = {k: (m[k] / f[k][2] if f[k][2] > 1e-6 else np.full(3, np.nan)) for k in f}
+        return f[self._lead], f[self._trail], cop[self._lead], cop[self._trail]
