@@ -110,7 +110,7 @@ def convergence(steps=(5e-4, 2.5e-4, 1.25e-4)) -> None:
         sd = build_swing_diagram(tr, config=DiagramConfig(time_step=h))
         sim = Simulator(sd.diagram, initial_context(sd))
         t0 = time.perf_counter()
-        sim.AdvanceTo(tr.events["impact"] + 0.002)
+        sim.AdvanceTo(tr.events["impact"] + 0.006)
         wall = time.perf_counter() - t0
         L = sd.loggers["impact"].FindLog(sim.get_context())
         on = L.data()[0] > 0
@@ -125,14 +125,23 @@ def convergence(steps=(5e-4, 2.5e-4, 1.25e-4)) -> None:
         tF, Fl = series("hands.club_force")
         tD, D = series("club.shaft_deflection")
         m = (tF >= tr.events["top"]) & (tF < t_c)
-        rows.append((h, t_c, H[0, k], np.linalg.norm(Fl[:, m], axis=0).max(), D[0, m].max(), wall))
+        # Energy audit over the downswing (top + 10 ms to 1 ms before contact).
+        from golf_drake.systems.energy_audit import energy_balance
+        tW, W = series("audit.work")
+        tE, E = series("audit.energy")
+        ka, kb = (int(np.argmin(np.abs(tW - x))) for x in (tr.events["top"] + 0.01, t_c - 0.001))
+        resid = energy_balance(W[:, ka], W[:, kb], E[:, ka], E[:, kb])["residual_J"]
+        pc = sd.plant.GetMyContextFromRoot(sim.get_context())
+        v_ball = np.linalg.norm(sd.plant.EvalBodySpatialVelocityInWorld(
+            pc, sd.plant.GetBodyByName("ball", sd.club)).translational())
+        rows.append((h, t_c, H[0, k], np.linalg.norm(Fl[:, m], axis=0).max(), D[0, m].max(), wall, resid, v_ball))
     print("\nstep convergence (address to first ball contact)")
     print(f"{'step (ms)':>9s} {'contact (s)':>11s} {'head speed (m/s)':>16s} {'peak grip force (N)':>19s} "
-          f"{'peak deflection (m)':>19s} {'wall (s)':>8s}")
-    for i, (h, tc, v, f, d, w) in enumerate(rows):
+          f"{'peak deflection (m)':>19s} {'wall (s)':>8s} {'energy resid (J)':>16s} {'ball (m/s)':>10s}")
+    for i, (h, tc, v, f, d, w, r, vb) in enumerate(rows):
         ch = "" if i == 0 else (f"   changes vs previous: {100 * (v / rows[i - 1][2] - 1):+.2f} %, "
                                 f"{100 * (f / rows[i - 1][3] - 1):+.2f} %, {100 * (d / rows[i - 1][4] - 1):+.2f} %")
-        print(f"{1e3 * h:9.3f} {tc:11.4f} {v:16.3f} {f:19.1f} {d:19.4f} {w:8.1f}{ch}")
+        print(f"{1e3 * h:9.3f} {tc:11.4f} {v:16.3f} {f:19.1f} {d:19.4f} {w:8.1f} {r:16.3f} {vb:10.2f}{ch}")
 
 
 if __name__ == "__main__":
