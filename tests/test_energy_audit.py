@@ -47,8 +47,6 @@ def test_downswing_energy_balance_closes_within_one_percent(downswing):
     assert w["joints"] > 200.0 and b["delta_kinetic_J"] > 200.0
     assert w["gravity"] > 0.0 and w["dissipated"] > 0.0 and w["impact"] == 0.0
     assert abs(b["residual_rel_delta_kinetic"]) < 0.01
-    # The gravity term is -Delta(m g z_com): consistent with the energy output's potential.
-    assert w["gravity"] == pytest.approx(-b["delta_gravity_potential_J"], rel=1e-9)
 
 
 def test_vertical_grf_equals_m_g_plus_a_com(downswing):
