@@ -177,6 +177,9 @@ class SwingParams:
     pelvis_turn_impact: float = -40 * DEG  # open
     thorax_turn_impact: float = 0 * DEG  # about the tilted spine: square to the spine at impact
     side_bend_impact: float = 30 * DEG  # trail-side bend of the spine at impact
+    # Turns at the finish event (None: each brakes evenly from its impact speed).
+    pelvis_turn_finish: Optional[float] = None
+    thorax_turn_finish: Optional[float] = None
     sway_top: float = -0.01  # mid-hip along the target line at the top
     sway_impact: float = 0.03
     # Arm and club in the swing plane.
@@ -241,6 +244,9 @@ def body_channels(p: SwingParams) -> dict:
     x_imp = p.thorax_turn_impact - p.pelvis_turn_impact
     x_adr = p.thorax_turn_address
     sb = p.spine_side_bend / 2
+    lum_fin = None
+    if p.pelvis_turn_finish is not None and p.thorax_turn_finish is not None:
+        lum_fin = p.pelvis_turn_finish + (p.thorax_turn_finish - p.pelvis_turn_finish) / 3
 
     def still(v, **kw):  # a channel that does not move
         return Channel(v, v, v, **kw)
@@ -253,7 +259,7 @@ def body_channels(p: SwingParams) -> dict:
         # the pelvis turns about the vertical, not about its own tilted axis.
         "pelvis_list": still(0.0, **pel),
         "pelvis_hinge": Channel(p.hip_hinge, p.hip_hinge - 2 * DEG, p.hip_hinge, **pel),
-        "pelvis_turn": Channel(0.0, p.pelvis_turn_top, p.pelvis_turn_impact, **pel),
+        "pelvis_turn": Channel(0.0, p.pelvis_turn_top, p.pelvis_turn_impact, finish=p.pelvis_turn_finish, **pel),
         # Spine and head as world orientations, turned into joint Bryant
         # angles by prescribed_q(): each segment leans towards the ball in the
         # world (its lean and side bend do not swing round with the pelvis)
@@ -261,10 +267,11 @@ def body_channels(p: SwingParams) -> dict:
         # trunk's mass stays over the feet.
         "lumbar_lean": still(p.hip_hinge + p.spine_flexion / 2, **lum),
         "lumbar_side": Channel(sb, 0.0, p.side_bend_impact / 2, **side),
-        "lumbar_turn": Channel(x_adr / 3, p.pelvis_turn_top + x_top / 3, p.pelvis_turn_impact + x_imp / 3, **lum),
+        "lumbar_turn": Channel(x_adr / 3, p.pelvis_turn_top + x_top / 3, p.pelvis_turn_impact + x_imp / 3,
+                               finish=lum_fin, **lum),
         "thorax_lean": still(p.hip_hinge + p.spine_flexion, **tho),
         "thorax_side": Channel(2 * sb, 0.0, p.side_bend_impact, **side),
-        "thorax_turn": Channel(x_adr, p.thorax_turn_top, p.thorax_turn_impact, **tho),
+        "thorax_turn": Channel(x_adr, p.thorax_turn_top, p.thorax_turn_impact, finish=p.thorax_turn_finish, **tho),
         # The head stays on the ball until after impact.
         "head_lean": still(p.hip_hinge + p.spine_flexion + 10 * DEG, **tho),
         "head_side": still(0.0, **tho),
@@ -612,19 +619,15 @@ def generate_swing(subject: Subject | None = None, club: ClubSpec | str = "drive
     Q = np.zeros((n, plant.num_positions()))
     worst = {"position": 0.0, "orientation": 0.0}
 
-    def solve(k, hand_targets, q_guess, address):
-        ik = InverseKinematics(plant, with_joint_limits=False)
+    def add_constraints(ik, k, hand_targets):
+        """Sample k's constraints: the pelvis on its channels, joint ranges,
+        feet flat where the stance puts them, hands on the grip."""
         qv = ik.q()
         prog = ik.prog()
-        # The pelvis is held to its channels; the spine and neck follow theirs
-        # through a stiff cost, so they can give a little where the arms need
-        # it (the model has no shoulder girdle to do that).
         for dname in PRESCRIBED:
             i = kin.index[dname]
             if dname.startswith("pelvis"):
                 prog.AddBoundingBoxConstraint(body_q[dname][k], body_q[dname][k], qv[i])
-            else:
-                prog.AddQuadraticErrorCost(np.array([[SPINE_TRACKING_WEIGHT]]), [body_q[dname][k]], [qv[i]])
         for dname in free:
             rng = _ik_range(dname)
             if rng is not None:
@@ -643,6 +646,19 @@ def generate_swing(subject: Subject | None = None, club: ClubSpec | str = "drive
             if R_W is not None:
                 ik.AddOrientationConstraint(H, RotationMatrix(), plant.world_frame(), R_W,
                                             IK_ANGLE_TOL).evaluator().set_description(f"hand_{side} grip orientation")
+
+    def solve(k, hand_targets, q_guess, address):
+        ik = InverseKinematics(plant, with_joint_limits=False)
+        qv = ik.q()
+        prog = ik.prog()
+        add_constraints(ik, k, hand_targets)
+        # The spine and neck follow their channels through a stiff cost, so
+        # they can give a little where the arms need it (the model has no
+        # shoulder girdle to do that).
+        for dname in PRESCRIBED:
+            if not dname.startswith("pelvis"):
+                prog.AddQuadraticErrorCost(np.array([[SPINE_TRACKING_WEIGHT]]), [body_q[dname][k]],
+                                           [qv[kin.index[dname]]])
 
         W = np.ones(len(free_idx))
         q_ref = q_guess[free_idx]
@@ -700,10 +716,11 @@ def generate_swing(subject: Subject | None = None, club: ClubSpec | str = "drive
     q_addr = solve(k_addr, tg, q_addr, address=True)
     q_prev = q_addr
     for k in range(n):
-        Xc = RigidTransform(X[k])
-        targets = targets_at(k)
-        Q[k] = solve(k, targets, q_prev, address=False)
+        Q[k] = solve(k, targets_at(k), q_prev, address=False)
         q_prev = Q[k]
+
+    for k in range(n):
+        Xc = RigidTransform(X[k])
         for side in "lr":
             X_WH = kin.pose(Q[k], f"hand_{side}")
             X_t = Xc.multiply(X_CH[side])
@@ -787,10 +804,33 @@ def swing_diagnostics(kin: _Kinematics, Q, t, X_club, spec: ClubSpec, ev, plane_
     k_imp = int(np.argmin(np.abs(t - ev["impact"])))
     grip = X_club[:, :3, 3]
     vg = np.gradient(grip, dt, axis=0)
+    # The vertical ground force the kinematics ask for, m (g + a_com,z) of
+    # golfer and club from the sampled centre of mass (second differences),
+    # over body weight: below 0 the trial lifts the golfer off the ground, and
+    # the kinematically driven model must hop there.
+    from .club import ClubModel
+    ct = ClubModel.build(spec).totals()
+    p_cc = np.einsum("nij,j->ni", X_club[:, :3, :3], ct["com"]) + X_club[:, :3, 3]
+    m_g = kin.plant.CalcTotalMass(kin.context)
+    z_g = []
+    for q in Q:
+        kin.plant.SetPositions(kin.context, q)
+        z_g.append(kin.plant.CalcCenterOfMassPositionInWorld(kin.context)[2])
+    z = (m_g * np.array(z_g) + ct["mass"] * p_cc[:, 2]) / (m_g + ct["mass"])
+    from .golfer import GRAVITY as g
+    grf = (g + np.diff(z, 2) / dt ** 2) / g  # at t[1:-1]
+    tm = t[1:-1]
+    kin_grf = {}
+    for label, m in (("address_to_impact", (tm >= ev["address"]) & (tm < ev["impact"] - 0.02)),
+                     ("impact_to_end", tm >= ev["impact"] - 0.02)):
+        if m.any():
+            kin_grf[label] = {"min": float(grf[m].min()), "min_time_rel_impact": float(tm[m][np.argmin(grf[m])] - ev["impact"]),
+                              "max": float(grf[m].max())}
     return {"head_speed_impact": float(np.linalg.norm(v[k_imp])), "head_speed_max": float(np.max(np.linalg.norm(v, axis=1))),
             "grip_speed_impact": float(np.linalg.norm(vg[k_imp])),
             "peak_time_rel_impact": peaks, "peak_angular_speed": peak_vals,
-            "sequence_proximal_to_distal": bool(peaks["pelvis"] < peaks["thorax"] < peaks["upper_arm_l"] < peaks["club"])}
+            "sequence_proximal_to_distal": bool(peaks["pelvis"] < peaks["thorax"] < peaks["upper_arm_l"] < peaks["club"]),
+            "kinematic_vertical_grf_over_weight": kin_grf}
 
 
 DEFAULT_TRIAL = "default"

@@ -142,3 +142,20 @@ def test_proximal_to_distal_sequence(default):
     # Club angular speed near Table 2's alpha velocity at impact (1,600-1,900 deg/s).
     w_club = np.abs(angular_velocity_world(Rs["club"], dt) @ n_plane)
     assert 1500 < math.degrees(w_club[down].max()) < 2100
+
+
+def test_the_trial_keeps_the_feet_loaded_to_impact(default):
+    """The vertical force the kinematics ask of the ground, m (g + a_com,z)
+    of golfer and club over body weight, from the sampled centre of mass:
+    positive (both feet can stay down) and within what golfers push (about
+    0.5 to 2 body weights) from address to impact."""
+    tr, _ = default
+    g = tr.extra["diagnostics"]["kinematic_vertical_grf_over_weight"]["address_to_impact"]
+    assert 0.3 < g["min"] and g["max"] < 2.5
+
+
+@pytest.mark.xfail(strict=True, reason="follow-through not done: the trail arm reaches full extension just after "
+                                       "impact and the kinematics lift the golfer off the ground (README status)")
+def test_the_trial_keeps_the_feet_loaded_in_the_follow_through(default):
+    tr, _ = default
+    assert tr.extra["diagnostics"]["kinematic_vertical_grf_over_weight"]["impact_to_end"]["min"] > 0.0

@@ -143,6 +143,8 @@ extra:
     pelvis_turn_impact: -0.6981317007977318
     thorax_turn_impact: 0.0
     side_bend_impact: 0.5235987755982988
+    pelvis_turn_finish: null
+    thorax_turn_finish: null
     sway_top: -0.01
     sway_impact: 0.03
     lead_arm_reach_address: 0.97
@@ -180,6 +182,15 @@ extra:
       upper_arm_l: 18.192112362819156
       club: 33.948475015182645
     sequence_proximal_to_distal: true
+    kinematic_vertical_grf_over_weight:
+      address_to_impact:
+        min: 0.5087957162452795
+        min_time_rel_impact: -0.1444444444444446
+        max: 1.8088630926661353
+      impact_to_end:
+        min: -2.883348745816322
+        min_time_rel_impact: 0.0
+        max: 3.8746170273913707
     spine_max_deviation_to_impact: 0.021760541852717058
     spine_max_deviation_to_impact_dof: lumbar_alpha
     spine_max_deviation_follow_through: 0.4959958760389843
