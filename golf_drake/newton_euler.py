@@ -1,0 +1,252 @@
+"""Iterative Newton-Euler inverse dynamics of the golfer (Nesbit 2005, section 2.2, eqs 1-6).
+
+The analytic counterpart of the Drake model: the same bodies, joint centres,
+masses and inertias, read from the same :class:`~golf_drake.golfer.GolferModel`,
+written as the recursion of serial robot arms that the paper uses, and
+vectorised over frames (a whole trial is one call).
+
+Joints are the model's: each spherical joint is the body 1-2-3 Bryant
+sequence R_PB = Rx(alpha) Ry(beta) Rz(gamma) R_PB0 (R_PB0 the anatomical
+relative orientation), elbows and knees turn about the parent's y axis, the
+head is welded to the neck, and the pelvis translates (tx, ty, tz from its
+standing position, world axes) and turns by Bryant angles relative to the
+frame G = world Rx(180 deg).
+
+Outward recursion, body i with parent p, joint centre r_i (in p), in world
+components:
+
+    w_i    = w_p + R_p E_i qd_i                                   (eq. 1)
+    wd_i   = wd_p + w_p x (R_p E_i qd_i) + R_p (E_i qdd_i + Ed_i qd_i)   (eq. 2)
+    a_i    = a_p + wd_p x (R_p r_i) + w_p x (w_p x R_p r_i)       joint-centre acceleration
+    a_ci   = a_i + wd_i x c_i + w_i x (w_i x c_i)                  (eq. 3, corrected: c_i = R_i p_cm)
+
+with E_i the Bryant rate matrix (columns: the alpha, beta and gamma axes in
+the parent frame). Inward recursion, gravity as an acceleration of the base:
+
+    f_i = m_i (a_ci - g) + sum_children f_c - f_ext,i                      (eq. 4)
+    n_i = I_i wd_i + w_i x I_i w_i + c_i x m_i (a_ci - g)
+          + sum_children (n_c + r_ic x f_c) - n_ext,i                      (eq. 5)
+
+f_i, n_i: the force and the moment (about the joint centre) that the parent
+exerts on body i through the joint. The joint torques on the Bryant axes
+(the generalised forces of the three revolute DOFs, eq. 6) are the
+projections T_k = n_i . axis_k.
+
+Everything is SI. Units of the outputs: N (forces), N m (moments, torques).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import InputError
+from .golfer import AXES, BRYANT, GRAVITY, R_WS, GolferModel
+
+
+def _rot(axis: int, a: np.ndarray) -> np.ndarray:
+    """Rotation matrices (n, 3, 3) about a coordinate axis by angles a (n,)."""
+    c, s = np.cos(a), np.sin(a)
+    R = np.zeros(a.shape + (3, 3))
+    i, j = [(1, 2), (2, 0), (0, 1)][axis]
+    R[..., axis, axis] = 1.0
+    R[..., i, i] = c
+    R[..., j, j] = c
+    R[..., i, j] = -s
+    R[..., j, i] = s
+    return R
+
+
+def _mv(R, v):
+    return np.einsum("nij,nj->ni", R, v)
+
+
+@dataclass
+class InverseDynamicsResult:
+    """Per-frame joint loads.
+
+    ``tau``: generalised force of every DOF, by DOF name (n,) (N m for angles,
+    N for the pelvis translations). ``force`` and ``moment``: by joint name,
+    the force (N) and the moment about the joint centre (N m) that the parent
+    exerts on the child, in world components (n, 3); ``moment_proximal``: the
+    same moment in the parent body's axes."""
+
+    tau: dict
+    force: dict
+    moment: dict
+    moment_proximal: dict
+
+
+class NewtonEuler:
+    """Inverse dynamics of a :class:`GolferModel` by the iterative Newton-Euler recursion."""
+
+    def __init__(self, golfer: GolferModel, gravity: float = GRAVITY):
+        self.golfer = golfer
+        self.g = np.array([0.0, 0.0, -float(gravity)])
+        self.bodies = list(golfer.bodies.values())
+        self.children = {b.name: [] for b in self.bodies}
+        for b in self.bodies:
+            if b.parent is not None:
+                self.children[b.parent].append(b.name)
+        self.dof_names = golfer.dof_names()
+        self._axes = [np.array(AXES[a], float) for a in BRYANT]
+
+    def solve(self, q: dict, qd: dict, qdd: dict, external: dict | None = None) -> InverseDynamicsResult:
+        """Joint loads for coordinates, rates and accelerations given by DOF
+        name (arrays of n frames, or scalars). ``external``: body name ->
+        (force (n, 3) N, point of application (n, 3) m, moment (n, 3) N m),
+        world components, for the club at the hands and the ground at the feet."""
+        missing = [d for d in self.dof_names if d not in q or d not in qd or d not in qdd]
+        if missing:
+            raise InputError(f"Newton-Euler: missing coordinates, rates or accelerations for {', '.join(missing[:5])}")
+        n = int(np.broadcast(*[np.asarray(q[d]) for d in self.dof_names]).size)
+
+        def col(src, d):
+            return np.broadcast_to(np.asarray(src[d], float), (n,)).copy()
+
+        R, p, w, wd, a = {}, {}, {}, {}, {}
+        axes_W = {}  # joint name -> list of the world joint axes (n, 3), in DOF order
+        for b in self.bodies:
+            if b.joint_type == "floating":
+                j = b.joint
+                t = np.stack([col(q, f"{j}_t{c}") for c in "xyz"], axis=1)
+                td = np.stack([col(qd, f"{j}_t{c}") for c in "xyz"], axis=1)
+                tdd = np.stack([col(qdd, f"{j}_t{c}") for c in "xyz"], axis=1)
+                R_par = np.broadcast_to(R_WS, (n, 3, 3))
+                w_par, wd_par = np.zeros((n, 3)), np.zeros((n, 3))
+                R0 = R_WS.T @ b.R_WB
+                p[b.name] = b.p_WB + t
+                a[b.name] = tdd
+                axes_W[j] = [np.broadcast_to(np.eye(3)[k], (n, 3)) for k in range(3)]
+                ang = [col(q, f"{j}_{x}") for x in BRYANT]
+                rate = [col(qd, f"{j}_{x}") for x in BRYANT]
+                acc = [col(qdd, f"{j}_{x}") for x in BRYANT]
+                del td
+            else:
+                par = self.golfer.bodies[b.parent]
+                R_par, w_par, wd_par = R[par.name], w[par.name], wd[par.name]
+                r = par.R_WB.T @ (b.p_WB - par.p_WB)  # joint centre in the parent frame
+                R0 = par.R_WB.T @ b.R_WB
+                r_W = _mv(R_par, np.broadcast_to(r, (n, 3)))
+                p[b.name] = p[par.name] + r_W
+                a[b.name] = a[par.name] + np.cross(wd_par, r_W) + np.cross(w_par, np.cross(w_par, r_W))
+                j = b.joint
+                if b.joint_type == "spherical":
+                    ang = [col(q, f"{j}_{x}") for x in BRYANT]
+                    rate = [col(qd, f"{j}_{x}") for x in BRYANT]
+                    acc = [col(qdd, f"{j}_{x}") for x in BRYANT]
+                elif b.joint_type == "revolute_y":
+                    ang, rate, acc = [col(q, f"{j}_beta")], [col(qd, f"{j}_beta")], [col(qdd, f"{j}_beta")]
+                elif b.joint_type == "weld":
+                    ang, rate, acc = [], [], []
+                else:
+                    raise InputError(f"Newton-Euler: unsupported joint type {b.joint_type!r}")
+            # Relative rotation and rates, built up axis by axis (in the parent frame).
+            if b.joint_type == "revolute_y":
+                seq = [1]
+            elif b.joint_type == "weld":
+                seq = []
+            else:
+                seq = [0, 1, 2]
+            Rk = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()  # R_P,link after k rotations
+            w_rel = np.zeros((n, 3))
+            wd_rel = np.zeros((n, 3))  # E qdd + Ed qd, in parent axes
+            ax_list = []
+            for k, axis in enumerate(seq):
+                u = _mv(Rk, np.broadcast_to(self._axes[axis], (n, 3)))  # this axis in parent axes
+                ax_list.append(u)
+                # d/dt of u (parent axes) is w_rel_so_far x u.
+                wd_rel = wd_rel + u * acc[k][:, None] + np.cross(w_rel, u * rate[k][:, None])
+                w_rel = w_rel + u * rate[k][:, None]
+                Rk = Rk @ _rot(axis, ang[k])
+            R[b.name] = R_par @ Rk @ R0
+            w_rel_W = _mv(R_par, w_rel)
+            w[b.name] = w_par + w_rel_W
+            wd[b.name] = wd_par + np.cross(w_par, w_rel_W) + _mv(R_par, wd_rel)
+            if seq:
+                key = b.joint
+                axes = [_mv(R_par, u) for u in ax_list]
+                axes_W[key] = axes_W.get(key, []) + axes if b.joint_type == "floating" else axes
+
+        # Inward recursion.
+        f, nmom = {}, {}
+        ext = external or {}
+        for b in reversed(self.bodies):
+            c = _mv(R[b.name], np.broadcast_to(b.p_BBcm, (n, 3)))
+            acm = a[b.name] + np.cross(wd[b.name], c) + np.cross(w[b.name], np.cross(w[b.name], c))
+            I_W = R[b.name] @ b.I_Bcm @ np.swapaxes(R[b.name], 1, 2)
+            Fi = b.mass * (acm - self.g)
+            Ni = _mv(I_W, wd[b.name]) + np.cross(w[b.name], _mv(I_W, w[b.name])) + np.cross(c, Fi)
+            for ch in self.children[b.name]:
+                r_c = p[ch] - p[b.name]
+                Fi = Fi + f[ch]
+                Ni = Ni + nmom[ch] + np.cross(r_c, f[ch])
+            if b.name in ext:
+                fe, pe, me = (np.broadcast_to(np.asarray(x, float), (n, 3)) for x in ext[b.name])
+                Fi = Fi - fe
+                Ni = Ni - me - np.cross(pe - p[b.name], fe)
+            f[b.name], nmom[b.name] = Fi, Ni
+
+        tau, force, moment, moment_prox = {}, {}, {}, {}
+        for b in self.bodies:
+            j = b.joint
+            if j is None:
+                continue
+            force[j], moment[j] = f[b.name], nmom[b.name]
+            if b.joint_type == "floating":
+                for k, c in enumerate("xyz"):
+                    tau[f"{j}_t{c}"] = np.einsum("ni,ni->n", f[b.name], axes_W[j][k])
+                R_par = np.broadcast_to(R_WS, (n, 3, 3))
+                rot_axes = axes_W[j][3:]
+                names = [f"{j}_{x}" for x in BRYANT]
+            else:
+                R_par = R[b.parent]
+                rot_axes = axes_W.get(j, [])
+                names = [f"{j}_{x}" for x in BRYANT] if b.joint_type == "spherical" else (
+                    [f"{j}_beta"] if b.joint_type == "revolute_y" else [])
+            moment_prox[j] = np.einsum("nji,nj->ni", R_par, nmom[b.name])
+            for name, u in zip(names, rot_axes):
+                tau[name] = np.einsum("ni,ni->n", nmom[b.name], u)
+        return InverseDynamicsResult(tau=tau, force=force, moment=moment, moment_proximal=moment_prox)
+
+
+def pinocchio_model(golfer: GolferModel):
+    """The same golfer as a Pinocchio model (an independent check of both
+    our recursion and Drake's: its joint placements and inertias are built
+    here from the GolferModel, not from the SDF). Joint order follows
+    ``golfer.dof_names()``; returns (model, list of DOF names in Pinocchio's
+    q order)."""
+    import pinocchio as pin
+    model = pin.Model()
+    model.gravity = pin.Motion(np.array([0.0, 0.0, -GRAVITY, 0.0, 0.0, 0.0]))
+    last = {}  # body name -> (joint id whose frame the body hangs from, X_J_B as SE3)
+    order = []
+    rev = {0: pin.JointModelRX, 1: pin.JointModelRY, 2: pin.JointModelRZ}
+    for b in golfer.bodies.values():
+        if b.joint_type == "floating":
+            jid, X = 0, pin.SE3(np.eye(3), np.asarray(b.p_WB, float))
+            for k, (cls, c) in enumerate(((pin.JointModelPX, "x"), (pin.JointModelPY, "y"), (pin.JointModelPZ, "z"))):
+                jid = model.addJoint(jid, cls(), X, f"{b.joint}_t{c}")
+                order.append(f"{b.joint}_t{c}")
+                X = pin.SE3.Identity()
+            X = pin.SE3(R_WS, np.zeros(3))
+            R0 = R_WS.T @ b.R_WB
+            seq = [0, 1, 2]
+        else:
+            par = golfer.bodies[b.parent]
+            jid, X_JpBp = last[par.name]
+            r = par.R_WB.T @ (b.p_WB - par.p_WB)
+            X = X_JpBp * pin.SE3(np.eye(3), r)
+            R0 = par.R_WB.T @ b.R_WB
+            seq = {"spherical": [0, 1, 2], "revolute_y": [1], "weld": []}[b.joint_type]
+        for axis in seq:
+            name = f"{b.joint}_{BRYANT[axis]}"
+            jid = model.addJoint(jid, rev[axis](), X, name)
+            order.append(name)
+            X = pin.SE3.Identity()
+        X_JB = X * pin.SE3(R0, np.zeros(3))
+        inertia = pin.Inertia(b.mass, np.asarray(b.p_BBcm, float), np.asarray(b.I_Bcm, float))
+        model.appendBodyToJoint(jid, X_JB.act(inertia), pin.SE3.Identity())
+        last[b.name] = (jid, X_JB)
+    return model, order
