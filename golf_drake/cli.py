@@ -49,7 +49,24 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--until", type=float, default=None, help="stop at this trial time, s (default: the end)")
     r.add_argument("--meshcat", action="store_true", help="also show the run live in Meshcat (prints its URL)")
     r.add_argument("--no-html", action="store_true", help="skip the swing.html recording")
+    v = sp.add_parser("verify", help="the paper's model verification (section 3.2): closed forms and cross-checks")
+    v.add_argument("trial", nargs="?", default="default", help="trial for the three-way check (default: %(default)s)")
+    v.add_argument("--out", required=True, type=Path, help="output directory")
     return ap
+
+
+def cmd_verify(a) -> int:
+    from .atomic import write_text_atomic
+    from .trial import Trial
+    from .verify import run_verification, verification_markdown
+    t0 = time.perf_counter()
+    rows = run_verification(Trial.load(a.trial))
+    write_text_atomic(Path(a.out) / "verify.json", json.dumps(rows, indent=1) + "\n")
+    md = verification_markdown(rows)
+    write_text_atomic(Path(a.out) / "verify.md", md)
+    print(md.rstrip())
+    print(f"wrote {Path(a.out) / 'verify.json'}, verify.md ({time.perf_counter() - t0:.1f} s)")
+    return 0 if all(r["passed"] for r in rows) else 1
 
 
 def cmd_simulate(a) -> int:
@@ -152,7 +169,7 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     try:
         return {"model": cmd_model, "club-test": cmd_club_test, "swing": cmd_swing,
-                "simulate": cmd_simulate}[a.command](a)
+                "simulate": cmd_simulate, "verify": cmd_verify}[a.command](a)
     except GolfDrakeError as e:
         print(f"golf-drake: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT

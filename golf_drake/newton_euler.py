@@ -111,7 +111,6 @@ class NewtonEuler:
             if b.joint_type == "floating":
                 j = b.joint
                 t = np.stack([col(q, f"{j}_t{c}") for c in "xyz"], axis=1)
-                td = np.stack([col(qd, f"{j}_t{c}") for c in "xyz"], axis=1)
                 tdd = np.stack([col(qdd, f"{j}_t{c}") for c in "xyz"], axis=1)
                 R_par = np.broadcast_to(R_WS, (n, 3, 3))
                 w_par, wd_par = np.zeros((n, 3)), np.zeros((n, 3))
@@ -122,7 +121,6 @@ class NewtonEuler:
                 ang = [col(q, f"{j}_{x}") for x in BRYANT]
                 rate = [col(qd, f"{j}_{x}") for x in BRYANT]
                 acc = [col(qdd, f"{j}_{x}") for x in BRYANT]
-                del td
             else:
                 par = self.golfer.bodies[b.parent]
                 R_par, w_par, wd_par = R[par.name], w[par.name], wd[par.name]

@@ -3,7 +3,6 @@ engine, Pinocchio (built independently from the same GolferModel), and the
 closed forms of the paper's verification (section 3.2)."""
 
 import math
-import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
@@ -11,17 +10,10 @@ import pytest
 from golf_drake import InputError, Subject
 from golf_drake.golfer import GolferModel
 from golf_drake.newton_euler import NewtonEuler, pinocchio_model
+from golf_drake.verify import drake_inverse_dynamics as _drake_tau
+from golf_drake.verify import drake_plant as _drake
 
 N = 6  # frames per call
-
-
-def _drake(golfer):
-    from pydrake.multibody.plant import MultibodyPlant
-    from golf_drake.plant_loading import add_sdf
-    plant = MultibodyPlant(0.0)
-    add_sdf(plant, ET.tostring(golfer.to_sdf(None), encoding="unicode"), is_text=True)
-    plant.Finalize()
-    return plant
 
 
 def _random_state(golfer, rng):
@@ -30,22 +22,6 @@ def _random_state(golfer, rng):
     qd = {d: rng.uniform(-5.0, 5.0, N) for d in names}
     qdd = {d: rng.uniform(-50.0, 50.0, N) for d in names}
     return q, qd, qdd
-
-
-def _drake_tau(plant, names, q, qd, qdd, k, forces=None):
-    from pydrake.multibody.tree import MultibodyForces
-    ctx = plant.CreateDefaultContext()
-    Q, V, A = np.zeros(plant.num_positions()), np.zeros(plant.num_velocities()), np.zeros(plant.num_velocities())
-    for d in names:
-        j = plant.GetJointByName(d)
-        Q[j.position_start()], V[j.velocity_start()], A[j.velocity_start()] = q[d][k], qd[d][k], qdd[d][k]
-    plant.SetPositions(ctx, Q)
-    plant.SetVelocities(ctx, V)
-    f = MultibodyForces(plant)
-    if forces:
-        forces(plant, ctx, f)
-    tau = plant.CalcInverseDynamics(ctx, A, f) - plant.CalcGravityGeneralizedForces(ctx)
-    return {d: tau[plant.GetJointByName(d).velocity_start()] for d in names}
 
 
 @pytest.mark.parametrize("subject", [Subject(), Subject(sex="female", height=1.62, mass=58.0)],
@@ -95,7 +71,7 @@ def test_external_wrenches_at_the_hands_and_feet_match_drake(rng):
                 X_WB = plant.EvalBodyPoseInWorld(ctx, body)
                 # Drake's AddInForce takes the point's offset from Bo expressed in frame E (world).
                 body.AddInForce(ctx, P[k] - X_WB.translation(), SpatialForce(M[k], F[k]), plant.world_frame(), f)
-        td = _drake_tau(plant, names, q, qd, qdd, k, forces)
+        td = _drake_tau(plant, names, q, qd, qdd, k, forces=forces)
         for d in names:
             assert ne.tau[d][k] == pytest.approx(td[d], abs=1e-9 * 1e3)
 
@@ -151,3 +127,22 @@ def test_missing_coordinates_raise_a_golf_drake_error():
     del q["knee_r_beta"]
     with pytest.raises(InputError, match="knee_r_beta"):
         NewtonEuler(golfer).solve(q, zero, zero)
+
+
+def test_verify_command_passes_every_check_and_writes_its_report(tmp_path, capsys):
+    import json
+
+    from golf_drake.cli import main
+    assert main(["verify", "default", "--out", str(tmp_path)]) == 0
+    rows = json.loads((tmp_path / "verify.json").read_text())
+    kinds = {r["check"].split(":")[0].split(" ")[0] for r in rows}
+    assert {"static", "harmonic", "trial"} <= kinds and len(rows) >= 16
+    assert all(r["passed"] and r["error"] <= r["tolerance"] for r in rows)
+    assert (tmp_path / "verify.md").read_text().startswith("# Model verification")
+
+
+def test_verify_bad_trial_exits_2(tmp_path, capsys):
+    from golf_drake.cli import main
+    assert main(["verify", "no_such_trial", "--out", str(tmp_path / "o")]) == 2
+    assert "no_such_trial" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()

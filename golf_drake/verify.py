@@ -1,0 +1,185 @@
+"""The paper's model verification (Nesbit 2005, section 3.2) as one call.
+
+Each check compares a computed quantity with a closed form or with an
+independent implementation and records value, reference, error, tolerance
+and the verdict:
+
+* static: arms straight out to the side, held still; the shoulder's alpha
+  torque equals the hand calculation g * sum(m d) over upper arm, forearm and
+  hand, and the elbow carries nothing (our Newton-Euler and Drake);
+* harmonic: one joint in harmonic motion, everything else still, no
+  gravity; the moving chain turns rigidly about the fixed joint axis, so
+  T = J theta'' with J its moment of inertia about the axis, computed here
+  from the segment table (elbow, knee, shoulder alpha; Newton-Euler and Drake);
+* three-way: on a trial's splined coordinates, rates and accelerations, our
+  Newton-Euler, Drake's inverse dynamics and Pinocchio's RNEA (each built
+  from the GolferModel on its own path) agree to round-off.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+from .anthropometry import Subject
+from .golfer import GRAVITY, GolferModel
+from .newton_euler import NewtonEuler, pinocchio_model
+
+
+def drake_plant(golfer: GolferModel):
+    """A continuous MultibodyPlant of ``golfer`` (no actuators)."""
+    from pydrake.multibody.plant import MultibodyPlant
+
+    from .plant_loading import add_sdf
+    plant = MultibodyPlant(0.0)
+    add_sdf(plant, ET.tostring(golfer.to_sdf(None), encoding="unicode"), is_text=True)
+    plant.Finalize()
+    return plant
+
+
+def drake_inverse_dynamics(plant, names, q, qd, qdd, k, gravity=True, forces=None) -> dict:
+    """Drake's generalised forces M vdot + C v - tau_g (- external) at frame k, by DOF name."""
+    from pydrake.multibody.tree import MultibodyForces
+    ctx = plant.CreateDefaultContext()
+    if not gravity:
+        plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])
+    Q, V, A = np.zeros(plant.num_positions()), np.zeros(plant.num_velocities()), np.zeros(plant.num_velocities())
+    for d in names:
+        j = plant.GetJointByName(d)
+        Q[j.position_start()], V[j.velocity_start()], A[j.velocity_start()] = q[d][k], qd[d][k], qdd[d][k]
+    plant.SetPositions(ctx, Q)
+    plant.SetVelocities(ctx, V)
+    f = MultibodyForces(plant)
+    if forces:
+        forces(plant, ctx, f)
+    tau = plant.CalcInverseDynamics(ctx, A, f) - plant.CalcGravityGeneralizedForces(ctx)
+    if not gravity:
+        plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, -GRAVITY])
+    return {d: float(tau[plant.GetJointByName(d).velocity_start()]) for d in names}
+
+
+def _row(check, value, reference, tolerance, units):
+    err = abs(value - reference)
+    return {"check": check, "value": float(value), "reference": float(reference), "error": float(err),
+            "tolerance": float(tolerance), "units": units, "passed": bool(err <= tolerance)}
+
+
+def _moi_about_axis(golfer, bodies, point, axis) -> float:
+    J = 0.0
+    for name in bodies:
+        b = golfer.bodies[name]
+        d = b.p_WBcm - point
+        J += axis @ (b.R_WB @ b.I_Bcm @ b.R_WB.T) @ axis + b.mass * float(np.cross(axis, d) @ np.cross(axis, d))
+    return J
+
+
+def static_checks(golfer: GolferModel, plant=None) -> list:
+    plant = plant or drake_plant(golfer)
+    names = golfer.dof_names()
+    zero = {d: np.zeros(1) for d in names}
+    q = dict(zero)
+    q["shoulder_l_alpha"], q["shoulder_r_alpha"] = np.array([-math.pi / 2]), np.array([math.pi / 2])
+    ne = NewtonEuler(golfer).solve(q, zero, zero).tau
+    dr = drake_inverse_dynamics(plant, names, q, zero, zero, 0)
+    rows = []
+    for side in "lr":
+        sj = golfer.bodies[f"upper_arm_{side}"].p_WB
+        hand_calc = GRAVITY * sum(golfer.bodies[f"{s}_{side}"].mass
+                                  * float(np.linalg.norm((golfer.bodies[f"{s}_{side}"].p_WBcm - sj)[[0, 2]]))
+                                  for s in ("upper_arm", "forearm", "hand"))
+        for label, tau in (("Newton-Euler", ne), ("Drake", dr)):
+            t = float(np.ravel(tau[f"shoulder_{side}_alpha"])[0])
+            rows.append(_row(f"static arms out: abs(T shoulder_{side}_alpha) ({label}) = g sum(m d)", abs(t), hand_calc,
+                             1e-9 * hand_calc, "N m"))
+            rows.append(_row(f"static arms out: T elbow_{side}_beta ({label}) = 0",
+                             float(np.ravel(tau[f"elbow_{side}_beta"])[0]), 0.0, 1e-9, "N m"))
+    return rows
+
+
+HARMONIC = {  # joint DOF -> (bodies that move with it, the joint's axis as a column of which body's R_WB)
+    "elbow_l_beta": (("forearm_l", "hand_l"), "upper_arm_l", 1),
+    "knee_r_beta": (("shank_r", "foot_r"), "thigh_r", 1),
+    "shoulder_l_alpha": (("upper_arm_l", "forearm_l", "hand_l"), "thorax", 0),
+}
+
+
+def harmonic_checks(golfer: GolferModel, plant=None, amplitude=0.8, frequency_hz=1.5) -> list:
+    plant = plant or drake_plant(golfer)
+    names = golfer.dof_names()
+    t = np.linspace(0.0, 1.0 / frequency_hz, 7)[1:]
+    w = 2 * math.pi * frequency_hz
+    rows = []
+    for dof, (moving, axis_body, col) in HARMONIC.items():
+        zero = {d: np.zeros_like(t) for d in names}
+        q, qd, qdd = dict(zero), dict(zero), dict(zero)
+        q[dof], qd[dof], qdd[dof] = (amplitude * np.sin(w * t), amplitude * w * np.cos(w * t),
+                                     -amplitude * w * w * np.sin(w * t))
+        axis = golfer.bodies[axis_body].R_WB[:, col]
+        J = _moi_about_axis(golfer, moving, golfer.bodies[moving[0]].p_WB, axis)
+        expected = J * qdd[dof]
+        ne = NewtonEuler(golfer, gravity=0.0).solve(q, qd, qdd).tau[dof]
+        dr = np.array([drake_inverse_dynamics(plant, names, q, qd, qdd, k, gravity=False)[dof] for k in range(len(t))])
+        scale = float(np.max(np.abs(expected)))
+        for label, tau in (("Newton-Euler", ne), ("Drake", dr)):
+            k = int(np.argmax(np.abs(tau - expected)))
+            rows.append(_row(f"harmonic {dof}: T = J theta'' ({label}; J = {J:.5f} kg m^2)", float(tau[k]),
+                             float(expected[k]), 1e-9 * scale, "N m"))
+    return rows
+
+
+def three_way_checks(golfer: GolferModel, trial, plant=None) -> list:
+    """Newton-Euler, Drake and Pinocchio on every sample of ``trial``'s cubic splines."""
+    import pinocchio as pin
+    from scipy.interpolate import CubicSpline
+    plant = plant or drake_plant(golfer)
+    names = golfer.dof_names()
+    sp = CubicSpline(trial.time, trial.q[names].to_numpy(), axis=0)
+    t = trial.time
+    Q, Qd, Qdd = sp(t), sp(t, 1), sp(t, 2)
+    q = {d: Q[:, i] for i, d in enumerate(names)}
+    qd = {d: Qd[:, i] for i, d in enumerate(names)}
+    qdd = {d: Qdd[:, i] for i, d in enumerate(names)}
+    ne = NewtonEuler(golfer).solve(q, qd, qdd).tau
+    model, _ = pinocchio_model(golfer)
+    data = model.createData()
+    iq = [model.joints[model.getJointId(d)].idx_q for d in names]
+    worst_d = worst_p = scale = 0.0
+    for k in range(len(t)):
+        dr = drake_inverse_dynamics(plant, names, q, qd, qdd, k)
+        x, v, a = (np.zeros(model.nq) for _ in range(3))
+        x[iq], v[iq], a[iq] = Q[k], Qd[k], Qdd[k]
+        tp = pin.rnea(model, data, x, v, a)
+        for i, d in enumerate(names):
+            scale = max(scale, abs(dr[d]))
+            worst_d = max(worst_d, abs(ne[d][k] - dr[d]))
+            worst_p = max(worst_p, abs(ne[d][k] - tp[iq[i]]))
+    tol = 1e-9 * scale
+    return [_row(f"trial {trial.name!r}, {len(t)} samples: max abs(Newton-Euler - Drake) (largest abs(T) {scale:.0f})",
+                 worst_d, 0.0, tol, "N m"),
+            _row(f"trial {trial.name!r}, {len(t)} samples: max abs(Newton-Euler - Pinocchio)", worst_p, 0.0, tol, "N m")]
+
+
+def run_verification(trial=None, subject: Subject | None = None) -> list:
+    """Every check, for ``trial``'s subject (or ``subject``); the three-way
+    comparison runs on ``trial`` when one is given."""
+    if trial is not None:
+        subject = trial.to_subject()
+    golfer = GolferModel.build(subject or Subject())
+    plant = drake_plant(golfer)
+    rows = static_checks(golfer, plant) + harmonic_checks(golfer, plant)
+    if trial is not None:
+        trial.validate(dof_names=golfer.dof_names())
+        rows += three_way_checks(golfer, trial, plant)
+    return rows
+
+
+def verification_markdown(rows: list) -> str:
+    n_ok = sum(r["passed"] for r in rows)
+    out = [f"# Model verification (Nesbit 2005, section 3.2): {n_ok} of {len(rows)} checks pass", "",
+           "| check | value | reference | error | tolerance | units | |", "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        out.append(f"| {r['check']} | {r['value']:.10g} | {r['reference']:.10g} | {r['error']:.3g} | "
+                   f"{r['tolerance']:.3g} | {r['units']} | {'pass' if r['passed'] else 'FAIL'} |")
+    return "\n".join(out) + "\n"
