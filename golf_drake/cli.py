@@ -51,6 +51,12 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--no-html", action="store_true", help="skip the swing.html recording")
     v = sp.add_parser("verify", help="the paper's model verification (section 3.2): closed forms and cross-checks")
     v.add_argument("trial", nargs="?", default="default", help="trial for the three-way check (default: %(default)s)")
+    v.add_argument("--sex", default=None, help="subject sex (default: the trial's subject)")
+    v.add_argument("--height", type=float, default=None, help="subject stature in m (default: the trial's)")
+    v.add_argument("--mass", type=float, default=None, help="subject body mass in kg (default: the trial's)")
+    v.add_argument("--club", default=None, help="club for the swing checks (default: the trial's)")
+    v.add_argument("--no-swing", action="store_true", help="skip the swing-diagram checks (a downswing simulation)")
+    v.add_argument("--json", action="store_true", help="print the checks as JSON instead of a table")
     v.add_argument("--out", required=True, type=Path, help="output directory")
     return ap
 
@@ -59,12 +65,19 @@ def cmd_verify(a) -> int:
     from .atomic import write_text_atomic
     from .trial import Trial
     from .verify import run_verification, verification_markdown
+    from .anthropometry import Subject
     t0 = time.perf_counter()
-    rows = run_verification(Trial.load(a.trial))
+    trial = Trial.load(a.trial)
+    subject = None
+    if a.sex is not None or a.height is not None or a.mass is not None:
+        base = trial.to_subject()
+        subject = Subject(sex=a.sex or base.sex, height=base.height if a.height is None else a.height,
+                          mass=base.mass if a.mass is None else a.mass, age=base.age, name="cli")
+    rows = run_verification(trial, subject, club=a.club, swing=not a.no_swing)
     write_text_atomic(Path(a.out) / "verify.json", json.dumps(rows, indent=1) + "\n")
     md = verification_markdown(rows)
     write_text_atomic(Path(a.out) / "verify.md", md)
-    print(md.rstrip())
+    print(json.dumps(rows, indent=1) if a.json else md.rstrip())
     print(f"wrote {Path(a.out) / 'verify.json'}, verify.md ({time.perf_counter() - t0:.1f} s)")
     return 0 if all(r["passed"] for r in rows) else 1
 

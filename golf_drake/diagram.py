@@ -207,7 +207,14 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
     # Desired state [q; v] for the actuated joints, in actuator order.
     from pydrake.systems.primitives import MatrixGain
     nu_g = plant.num_actuated_dofs(gi)
-    src = builder.AddSystem(TrajectorySource(q_spline, output_derivative_order=1))
+    # The implicit PD of a discrete step from t to t + h pulls the joints
+    # towards the desired state it is given; feed it the trial at t + h, or
+    # every joint lags the trial by one step (q' h: 0.4 deg for the trail
+    # elbow in the downswing, whatever the gains).
+    q_cmd = PiecewisePolynomial.CubicWithContinuousSecondDerivatives(
+        trial.time, Q.T, np.zeros(Q.shape[1]), np.zeros(Q.shape[1]))
+    q_cmd.shiftRight(-cfg.time_step)
+    src = builder.AddSystem(TrajectorySource(q_cmd, output_derivative_order=1))
     src.set_name("trial_splines")
     # Map [q_g; v_g] (instance order) to the desired state of the actuated DOFs.
     nq_g = plant.num_positions(gi)

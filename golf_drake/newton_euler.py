@@ -58,8 +58,42 @@ def _rot(axis: int, a: np.ndarray) -> np.ndarray:
     return R
 
 
+def _bryant(ang, rate, acc):
+    """Body 1-2-3 Bryant rotation R = Rx(a) Ry(b) Rz(g) (n, 3, 3), its three
+    joint axes in the parent frame (the columns of the rate matrix E: x,
+    Rx(a) y, Rx(a) Ry(b) z), the relative angular velocity E qd and E qdd + Ed qd."""
+    (a, b, g), (ad, bd, gd), (add, bdd, gdd) = ang, rate, acc
+    ca, sa, cb, sb, cg, sg = np.cos(a), np.sin(a), np.cos(b), np.sin(b), np.cos(g), np.sin(g)
+    n = a.shape[0]
+    R = np.empty((n, 3, 3))
+    R[:, 0, 0], R[:, 0, 1], R[:, 0, 2] = cb * cg, -cb * sg, sb
+    R[:, 1, 0], R[:, 1, 1], R[:, 1, 2] = ca * sg + sa * sb * cg, ca * cg - sa * sb * sg, -sa * cb
+    R[:, 2, 0], R[:, 2, 1], R[:, 2, 2] = sa * sg - ca * sb * cg, sa * cg + ca * sb * sg, ca * cb
+    zero, one = np.zeros(n), np.ones(n)
+    u1 = np.stack([one, zero, zero], axis=1)
+    u2 = np.stack([zero, ca, sa], axis=1)
+    u3 = np.stack([sb, -sa * cb, ca * cb], axis=1)
+    w = u1 * ad[:, None] + u2 * bd[:, None] + u3 * gd[:, None]
+    du2 = np.stack([zero, -sa * ad, ca * ad], axis=1)
+    du3 = np.stack([cb * bd, -ca * cb * ad + sa * sb * bd, -sa * cb * ad - ca * sb * bd], axis=1)
+    wd = u1 * add[:, None] + u2 * bdd[:, None] + u3 * gdd[:, None] + du2 * bd[:, None] + du3 * gd[:, None]
+    return R, [u1, u2, u3], w, wd
+
+
 def _mv(R, v):
+    """Row-wise R_k v_k for (n, 3, 3) and (n, 3) arrays."""
     return np.einsum("nij,nj->ni", R, v)
+
+
+def _cross(a, b):
+    """Row-wise cross product of (n, 3) arrays (np.cross's axis handling costs more than the arithmetic here)."""
+    a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
+    b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[:, 0] = a1 * b2 - a2 * b1
+    out[:, 1] = a2 * b0 - a0 * b2
+    out[:, 2] = a0 * b1 - a1 * b0
+    return out
 
 
 @dataclass
@@ -100,7 +134,32 @@ class NewtonEuler:
         missing = [d for d in self.dof_names if d not in q or d not in qd or d not in qdd]
         if missing:
             raise InputError(f"Newton-Euler: missing coordinates, rates or accelerations for {', '.join(missing[:5])}")
-        n = int(np.broadcast(*[np.asarray(q[d]) for d in self.dof_names]).size)
+        for label, src in (("coordinate", q), ("rate", qd), ("acceleration", qdd)):
+            for d in self.dof_names:
+                v = np.asarray(src[d], float)
+                if v.ndim > 1:
+                    raise InputError(f"Newton-Euler: {label} {d} must be a scalar or a 1-D array, got shape {v.shape}")
+                if not np.all(np.isfinite(v)):
+                    raise InputError(f"Newton-Euler: {label} {d} is not finite (NaN or inf)")
+        sizes = {np.asarray(src[d]).size for src in (q, qd, qdd) for d in self.dof_names} - {1}
+        if len(sizes) > 1:
+            raise InputError(f"Newton-Euler: coordinates, rates and accelerations have different frame counts "
+                             f"({', '.join(str(x) for x in sorted(sizes))})")
+        n = sizes.pop() if sizes else 1
+        ext = external or {}
+        for name, wrench in ext.items():
+            if name not in self.golfer.bodies:
+                raise InputError(f"Newton-Euler: external wrench on unknown body {name!r} "
+                                 f"(bodies: {', '.join(self.golfer.bodies)})")
+            if len(wrench) != 3:
+                raise InputError(f"Newton-Euler: external wrench on {name} must be (force, point, moment)")
+            for part, x in zip(("force", "point", "moment"), wrench):
+                x = np.asarray(x, float)
+                if x.shape not in ((3,), (n, 3)):
+                    raise InputError(f"Newton-Euler: external {part} on {name} must have shape (3,) or ({n}, 3), "
+                                     f"got {x.shape}")
+                if not np.all(np.isfinite(x)):
+                    raise InputError(f"Newton-Euler: external {part} on {name} is not finite (NaN or inf)")
 
         def col(src, d):
             return np.broadcast_to(np.asarray(src[d], float), (n,)).copy()
@@ -126,9 +185,9 @@ class NewtonEuler:
                 R_par, w_par, wd_par = R[par.name], w[par.name], wd[par.name]
                 r = par.R_WB.T @ (b.p_WB - par.p_WB)  # joint centre in the parent frame
                 R0 = par.R_WB.T @ b.R_WB
-                r_W = _mv(R_par, np.broadcast_to(r, (n, 3)))
+                r_W = (R_par @ r)
                 p[b.name] = p[par.name] + r_W
-                a[b.name] = a[par.name] + np.cross(wd_par, r_W) + np.cross(w_par, np.cross(w_par, r_W))
+                a[b.name] = a[par.name] + _cross(wd_par, r_W) + _cross(w_par, _cross(w_par, r_W))
                 j = b.joint
                 if b.joint_type == "spherical":
                     ang = [col(q, f"{j}_{x}") for x in BRYANT]
@@ -147,21 +206,20 @@ class NewtonEuler:
                 seq = []
             else:
                 seq = [0, 1, 2]
-            Rk = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()  # R_P,link after k rotations
-            w_rel = np.zeros((n, 3))
-            wd_rel = np.zeros((n, 3))  # E qdd + Ed qd, in parent axes
-            ax_list = []
-            for k, axis in enumerate(seq):
-                u = _mv(Rk, np.broadcast_to(self._axes[axis], (n, 3)))  # this axis in parent axes
-                ax_list.append(u)
-                # d/dt of u (parent axes) is w_rel_so_far x u.
-                wd_rel = wd_rel + u * acc[k][:, None] + np.cross(w_rel, u * rate[k][:, None])
-                w_rel = w_rel + u * rate[k][:, None]
-                Rk = Rk @ _rot(axis, ang[k])
+            if seq == [0, 1, 2]:
+                Rk, ax_list, w_rel, wd_rel = _bryant(ang, rate, acc)
+            elif seq == [1]:
+                Rk = _rot(1, ang[0])
+                ax_list = [np.broadcast_to(self._axes[1], (n, 3))]
+                w_rel = ax_list[0] * rate[0][:, None]
+                wd_rel = ax_list[0] * acc[0][:, None]
+            else:
+                Rk = np.broadcast_to(np.eye(3), (n, 3, 3))
+                ax_list, w_rel, wd_rel = [], np.zeros((n, 3)), np.zeros((n, 3))
             R[b.name] = R_par @ Rk @ R0
             w_rel_W = _mv(R_par, w_rel)
             w[b.name] = w_par + w_rel_W
-            wd[b.name] = wd_par + np.cross(w_par, w_rel_W) + _mv(R_par, wd_rel)
+            wd[b.name] = wd_par + _cross(w_par, w_rel_W) + _mv(R_par, wd_rel)
             if seq:
                 key = b.joint
                 axes = [_mv(R_par, u) for u in ax_list]
@@ -169,21 +227,20 @@ class NewtonEuler:
 
         # Inward recursion.
         f, nmom = {}, {}
-        ext = external or {}
         for b in reversed(self.bodies):
-            c = _mv(R[b.name], np.broadcast_to(b.p_BBcm, (n, 3)))
-            acm = a[b.name] + np.cross(wd[b.name], c) + np.cross(w[b.name], np.cross(w[b.name], c))
+            c = (R[b.name] @ b.p_BBcm)
+            acm = a[b.name] + _cross(wd[b.name], c) + _cross(w[b.name], _cross(w[b.name], c))
             I_W = R[b.name] @ b.I_Bcm @ np.swapaxes(R[b.name], 1, 2)
             Fi = b.mass * (acm - self.g)
-            Ni = _mv(I_W, wd[b.name]) + np.cross(w[b.name], _mv(I_W, w[b.name])) + np.cross(c, Fi)
+            Ni = _mv(I_W, wd[b.name]) + _cross(w[b.name], _mv(I_W, w[b.name])) + _cross(c, Fi)
             for ch in self.children[b.name]:
                 r_c = p[ch] - p[b.name]
                 Fi = Fi + f[ch]
-                Ni = Ni + nmom[ch] + np.cross(r_c, f[ch])
+                Ni = Ni + nmom[ch] + _cross(r_c, f[ch])
             if b.name in ext:
                 fe, pe, me = (np.broadcast_to(np.asarray(x, float), (n, 3)) for x in ext[b.name])
                 Fi = Fi - fe
-                Ni = Ni - me - np.cross(pe - p[b.name], fe)
+                Ni = Ni - me - _cross(pe - p[b.name], fe)
             f[b.name], nmom[b.name] = Fi, Ni
 
         tau, force, moment, moment_prox = {}, {}, {}, {}

@@ -75,6 +75,72 @@ def _moi_about_axis(golfer, bodies, point, axis) -> float:
     return J
 
 
+def gravity_hand_calculation(plant, q_vec) -> dict:
+    """Joint loads that hold ``plant`` still against gravity at positions
+    ``q_vec``, summed directly over the bodies distal to each joint (m g
+    lever arms, no recursion): T_k = -u_k . sum (r_cm - o) x m g for a
+    revolute DOF about world axis u_k through o, -e_k . sum m g for a
+    prismatic DOF along e_k. By joint name."""
+    from pydrake.multibody.tree import PrismaticJoint, RevoluteJoint
+    ctx = plant.CreateDefaultContext()
+    plant.SetPositions(ctx, q_vec)
+    g = plant.gravity_field().gravity_vector()
+    out = {}
+    for ji in plant.GetJointIndices():
+        j = plant.get_joint(ji)
+        if not isinstance(j, (RevoluteJoint, PrismaticJoint)):
+            continue
+        distal = [plant.get_body(b) for b in plant.GetBodiesKinematicallyAffectedBy([ji])]
+        X_WF = j.frame_on_parent().CalcPoseInWorld(ctx)
+        if isinstance(j, RevoluteJoint):
+            u = X_WF.rotation().multiply(j.revolute_axis())
+            o = j.frame_on_child().CalcPoseInWorld(ctx).translation()
+            m = sum(np.cross(b.EvalPoseInWorld(ctx).multiply(b.default_com()) - o, b.default_mass() * g)
+                    for b in distal)
+            out[j.name()] = -float(u @ m)
+        else:
+            e = X_WF.rotation().multiply(j.translation_axis())
+            out[j.name()] = -float(e @ (sum(b.default_mass() for b in distal) * g))
+    return out
+
+
+STATIC_POSES = {  # name -> coordinates away from the anatomical pose (rad)
+    "standing": {},
+    "arms out to the side": {"shoulder_l_alpha": -math.pi / 2, "shoulder_r_alpha": math.pi / 2},
+    "arms forward": {"shoulder_l_beta": -math.pi / 2, "shoulder_r_beta": -math.pi / 2},
+}
+
+
+def static_pose_checks(golfer: GolferModel, plant=None, trial=None) -> list:
+    """Every DOF's static torque (Newton-Euler and Drake) against the direct
+    gravity hand calculation, in the standing, arms-out and arms-forward
+    poses and, given a trial, at its address."""
+    plant = plant or drake_plant(golfer)
+    names = golfer.dof_names()
+    poses = {k: dict(v) for k, v in STATIC_POSES.items()}
+    if trial is not None:
+        k_adr = int(np.argmin(np.abs(trial.time - trial.events["address"])))
+        poses[f"golf address ({trial.name})"] = {d: float(trial.q[d].to_numpy()[k_adr]) for d in names}
+    rows = []
+    for pose, values in poses.items():
+        q = {d: np.array([values.get(d, 0.0)]) for d in names}
+        zero = {d: np.zeros(1) for d in names}
+        q_vec = np.zeros(plant.num_positions())
+        for d in names:
+            q_vec[plant.GetJointByName(d).position_start()] = q[d][0]
+        hand = gravity_hand_calculation(plant, q_vec)
+        ne = NewtonEuler(golfer).solve(q, zero, zero).tau
+        dr = drake_inverse_dynamics(plant, names, q, zero, zero, 0)
+        scale = max(abs(v) for v in hand.values())
+        for label, tau in (("Newton-Euler", ne), ("Drake", dr)):
+            errs = {d: abs(float(np.ravel(tau[d])[0]) - hand[d]) for d in names}
+            worst = max(errs, key=errs.get)
+            rows.append(_row(f"static {pose}: every DOF against the gravity hand calculation ({label}; worst "
+                             f"{worst}, largest abs(T) {scale:.1f})", float(np.ravel(tau[worst])[0]), hand[worst],
+                             1e-9 * scale, "N m"))
+    return rows
+
+
 def static_checks(golfer: GolferModel, plant=None) -> list:
     plant = plant or drake_plant(golfer)
     names = golfer.dof_names()
@@ -102,6 +168,9 @@ HARMONIC = {  # joint DOF -> (bodies that move with it, the joint's axis as a co
     "elbow_l_beta": (("forearm_l", "hand_l"), "upper_arm_l", 1),
     "knee_r_beta": (("shank_r", "foot_r"), "thigh_r", 1),
     "shoulder_l_alpha": (("upper_arm_l", "forearm_l", "hand_l"), "thorax", 0),
+    # The thorax (with the neck, head and arms) about the lumbar gamma axis: the pelvis's z.
+    "lumbar_gamma": (("lumbar", "thorax", "neck", "head", "upper_arm_l", "forearm_l", "hand_l", "upper_arm_r",
+                      "forearm_r", "hand_r"), "pelvis", 2),
 }
 
 
@@ -161,17 +230,21 @@ def three_way_checks(golfer: GolferModel, trial, plant=None) -> list:
             _row(f"trial {trial.name!r}, {len(t)} samples: max abs(Newton-Euler - Pinocchio)", worst_p, 0.0, tol, "N m")]
 
 
-def run_verification(trial=None, subject: Subject | None = None) -> list:
-    """Every check, for ``trial``'s subject (or ``subject``); the three-way
-    comparison runs on ``trial`` when one is given."""
-    if trial is not None:
+def run_verification(trial=None, subject: Subject | None = None, club=None, swing: bool = True) -> list:
+    """Every check, for ``subject`` (default: ``trial``'s subject); the
+    three-way comparison and the address pose use ``trial`` when one is
+    given, and with ``swing`` the swing diagram checks run on its downswing
+    (with ``club``, default the trial's, and the trial's own subject)."""
+    if trial is not None and subject is None:
         subject = trial.to_subject()
     golfer = GolferModel.build(subject or Subject())
     plant = drake_plant(golfer)
-    rows = static_checks(golfer, plant) + harmonic_checks(golfer, plant)
+    rows = static_checks(golfer, plant) + static_pose_checks(golfer, plant, trial) + harmonic_checks(golfer, plant)
     if trial is not None:
         trial.validate(dof_names=golfer.dof_names())
         rows += three_way_checks(golfer, trial, plant)
+        if swing:
+            rows += swing_checks(trial, club)
     return rows
 
 
@@ -183,3 +256,68 @@ def verification_markdown(rows: list) -> str:
         out.append(f"| {r['check']} | {r['value']:.10g} | {r['reference']:.10g} | {r['error']:.3g} | "
                    f"{r['tolerance']:.3g} | {r['units']} | {'pass' if r['passed'] else 'FAIL'} |")
     return "\n".join(out) + "\n"
+
+
+def swing_checks(trial, club=None) -> list:
+    """The swing diagram on ``trial``'s downswing (top to just before the
+    head reaches the ball): kinematic verification (tracking, paper section
+    3.1), the energy balance, the vertical ground reaction against
+    m (g + a_com,z), both feet loaded, and eq. 19's work against the integral
+    of T dtheta/dt. Uses the trial's own subject."""
+    from pydrake.systems.analysis import Simulator
+    from .diagram import build_swing_diagram, initial_context
+    from .systems.energy_audit import energy_balance
+    sd = build_swing_diagram(trial, club=club)
+    t0, t1 = trial.events["top"], trial.events["impact"] - 0.008
+    sim = Simulator(sd.diagram, initial_context(sd, t0))
+    sim.AdvanceTo(t1)
+    c = sim.get_context()
+
+    def log(name):
+        L = sd.loggers[name].FindLog(c)
+        return L.sample_times(), L.data()
+
+    def at(name, t):
+        ts, d = log(name)
+        return d[:, int(np.argmin(np.abs(ts - t)))]
+
+    ta, tb = t0 + 0.01, t1 - 0.001
+    club_name = club if isinstance(club, str) else (club.name if club is not None else trial.club)
+    rows = []
+    b = energy_balance(at("audit.work", ta), at("audit.work", tb), at("audit.energy", ta), at("audit.energy", tb))
+    rows.append(_row(f"swing ({club_name}): downswing energy balance residual / Delta KE (Delta KE "
+                     f"{b['delta_kinetic_J']:.1f} J)", abs(b["residual_rel_delta_kinetic"]), 0.0, 0.01, "1"))
+    tv, (grf, model) = log("audit.vertical_balance")
+    m = (tv > ta) & (tv < tb)
+    rows.append(_row(f"swing ({club_name}): worst step of sum GRF_z / m (g + a_com,z) - 1",
+                     float(np.max(np.abs(grf[m] / model[m] - 1.0))), 0.0, 0.02, "1"))
+    for side in ("lead", "trail"):
+        ts, F = log(f"grf.{side}")
+        mm = (ts > ta) & (ts < tb)
+        rows.append(_row(f"swing ({club_name}): {side} foot loaded (smallest vertical force > 0)",
+                         float(F[2, mm].min()), 0.0, float("inf"), "N")
+                    | {"passed": bool(F[2, mm].min() > 0.0)})
+    ts, x = log("state")
+    plant, gi = sd.plant, sd.golfer
+    sel = plant.GetPositionsFromArray(gi, np.arange(plant.num_positions(), dtype=float)).astype(int)
+    names = {v: k for k, v in sd.dof_index.items()}
+    mm = (ts > ta) & (ts < tb)
+    err = x[sel][:, mm] - np.array([sd.q_spline.value(t).ravel() for t in ts[mm]]).T
+    rms = {names[int(s)]: float(np.degrees(np.sqrt(np.mean(err[i] ** 2)))) for i, s in enumerate(sel)
+           if not names[int(s)].startswith("pelvis_t")}
+    worst = max(rms, key=rms.get)
+    rows.append(_row(f"swing ({club_name}): kinematic verification, worst RMS tracking error ({worst})",
+                     rms[worst], 0.0, 0.1, "deg"))
+    # Eq. 19 (sum of T d theta per step) against the trapezoid of T dtheta/dt at 1 kHz.
+    tw, W = log("work")
+    tp, P = log("power")
+    k0, k1 = int(np.argmin(np.abs(tw - ta))), int(np.argmin(np.abs(tw - tb)))
+    w19 = W[:, k1] - W[:, k0]
+    j0, j1 = int(np.argmin(np.abs(tp - ta))), int(np.argmin(np.abs(tp - tb)))
+    wint = np.trapezoid(P[:, j0:j1 + 1], tp[j0:j1 + 1], axis=1)
+    scale = float(np.max(np.abs(w19)))
+    i = int(np.argmax(np.abs(w19 - wint)))
+    rows.append(_row(f"swing ({club_name}): eq. 19 work against the integral of T dtheta/dt, worst DOF "
+                     f"({sd.joint_power.dof_names[i]}; largest downswing work {scale:.1f} J)",
+                     float(w19[i]), float(wint[i]), 0.01 * scale, "J"))
+    return rows

@@ -13,7 +13,7 @@ from golf_drake.newton_euler import NewtonEuler, pinocchio_model
 from golf_drake.verify import drake_inverse_dynamics as _drake_tau
 from golf_drake.verify import drake_plant as _drake
 
-N = 6  # frames per call
+N = 1000  # random states per check (the acceptance: 1,000 states of the full model)
 
 
 def _random_state(golfer, rng):
@@ -120,13 +120,25 @@ def test_harmonic_elbow_motion_gives_J_times_acceleration():
     assert res.tau["elbow_l_beta"] == pytest.approx(J * qdd["elbow_l_beta"], abs=1e-12)
 
 
-def test_missing_coordinates_raise_a_golf_drake_error():
+def _zero_state(golfer, n=4):
+    return {d: np.zeros(n) for d in golfer.dof_names()}
+
+
+@pytest.mark.parametrize("edit, needle", [
+    (lambda q, qd, qdd, ext: q.pop("knee_r_beta"), "knee_r_beta"),
+    (lambda q, qd, qdd, ext: q.__setitem__("elbow_l_beta", np.zeros(5)), "different frame counts"),
+    (lambda q, qd, qdd, ext: qd.__setitem__("wrist_l_alpha", np.array([0.0, np.nan, 0.0, 0.0])), "not finite"),
+    (lambda q, qd, qdd, ext: qdd.__setitem__("hip_l_beta", np.zeros((4, 2))), "1-D"),
+    (lambda q, qd, qdd, ext: ext.__setitem__("club", (np.zeros(3), np.zeros(3), np.zeros(3))), "unknown body 'club'"),
+    (lambda q, qd, qdd, ext: ext.__setitem__("hand_l", (np.zeros((3, 3)), np.zeros(3), np.zeros(3))), "shape"),
+    (lambda q, qd, qdd, ext: ext.__setitem__("foot_r", (np.zeros(3), np.full(3, np.nan), np.zeros(3))), "not finite"),
+], ids=["missing DOF", "frame counts", "NaN rate", "2-D acceleration", "unknown body", "wrench shape", "NaN point"])
+def test_bad_input_raises_a_golf_drake_error_naming_it(edit, needle):
     golfer = GolferModel.build(Subject())
-    zero = {d: 0.0 for d in golfer.dof_names()}
-    q = dict(zero)
-    del q["knee_r_beta"]
-    with pytest.raises(InputError, match="knee_r_beta"):
-        NewtonEuler(golfer).solve(q, zero, zero)
+    q, qd, qdd, ext = _zero_state(golfer), _zero_state(golfer), _zero_state(golfer), {}
+    edit(q, qd, qdd, ext)
+    with pytest.raises(InputError, match=needle):
+        NewtonEuler(golfer).solve(q, qd, qdd, external=ext)
 
 
 def test_verify_command_passes_every_check_and_writes_its_report(tmp_path, capsys):
@@ -136,9 +148,30 @@ def test_verify_command_passes_every_check_and_writes_its_report(tmp_path, capsy
     assert main(["verify", "default", "--out", str(tmp_path)]) == 0
     rows = json.loads((tmp_path / "verify.json").read_text())
     kinds = {r["check"].split(":")[0].split(" ")[0] for r in rows}
-    assert {"static", "harmonic", "trial"} <= kinds and len(rows) >= 16
+    assert {"static", "harmonic", "trial", "swing"} <= kinds and len(rows) >= 30
     assert all(r["passed"] and r["error"] <= r["tolerance"] for r in rows)
     assert (tmp_path / "verify.md").read_text().startswith("# Model verification")
+
+
+@pytest.mark.slow
+def test_verify_passes_with_a_seven_iron(tmp_path, capsys):
+    import json
+    from golf_drake.cli import main
+    assert main(["verify", "default", "--club", "seven_iron", "--out", str(tmp_path)]) == 0
+    rows = json.loads((tmp_path / "verify.json").read_text())
+    assert any("seven_iron" in r["check"] for r in rows) and all(r["passed"] for r in rows)
+
+
+def test_verify_passes_for_a_small_female_subject(tmp_path, capsys):
+    from golf_drake.cli import main
+    assert main(["verify", "default", "--sex", "female", "--height", "1.60", "--mass", "55", "--json", "--no-swing",
+                 "--out", str(tmp_path)]) == 0
+    import json
+    rows = json.loads((tmp_path / "verify.json").read_text())
+    assert all(r["passed"] for r in rows)
+    # The subject really changed: the arms-out hand calculation scales with her arms.
+    arm = [r for r in rows if r["check"].startswith("static arms out: abs(T shoulder_l_alpha) (Newton")][0]
+    assert 5.0 < arm["reference"] < 12.0
 
 
 def test_verify_bad_trial_exits_2(tmp_path, capsys):
