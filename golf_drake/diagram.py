@@ -71,6 +71,8 @@ class DiagramConfig:
     with_ball: bool = True
     # The EnergyAudit system (energy and vertical-momentum balance) in the loop.
     energy_audit: bool = True
+    # Period of the signal loggers, s (the plant's step logs every step).
+    log_period: float = 1e-3
 
     def __post_init__(self):
         require(0 < self.time_step <= 2e-3, f"time_step must be within (0, 2 ms], got {self.time_step!r} s")
@@ -282,24 +284,24 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
     builder.Connect(plant.get_net_actuation_output_port(), hand_forces.GetInputPort("actuation"))
     builder.Connect(plant.get_body_spatial_velocities_output_port(), hand_forces.GetInputPort("body_spatial_velocities"))
     loggers = {}
-    for port in ("lead", "trail", "lead_cop", "trail_cop"):
-        loggers[f"grf.{port}"] = builder.AddSystem(VectorLogSink(3, publish_period=1 / 1000))
+    for port in ("lead", "trail", "lead_cop", "trail_cop", "lead_moment", "trail_moment"):
+        loggers[f"grf.{port}"] = builder.AddSystem(VectorLogSink(3, publish_period=cfg.log_period))
         builder.Connect(grf.GetOutputPort(port), loggers[f"grf.{port}"].get_input_port())
     for port in ("lead_force", "trail_force", "lead_torque", "trail_torque", "club_force", "club_torque",
                  "club_power"):
         out = hand_forces.GetOutputPort(port)
-        loggers[f"hands.{port}"] = builder.AddSystem(VectorLogSink(out.size(), publish_period=1 / 1000))
+        loggers[f"hands.{port}"] = builder.AddSystem(VectorLogSink(out.size(), publish_period=cfg.log_period))
         builder.Connect(out, loggers[f"hands.{port}"].get_input_port())
     for port in ("head_speed", "head_acceleration", "grip_speed", "grip_acceleration", "angular_velocity",
                  "angular_acceleration", "shaft_deflection"):
         out = club_kin.GetOutputPort(port)
-        loggers[f"club.{port}"] = builder.AddSystem(VectorLogSink(out.size(), publish_period=1 / 1000))
+        loggers[f"club.{port}"] = builder.AddSystem(VectorLogSink(out.size(), publish_period=cfg.log_period))
         builder.Connect(out, loggers[f"club.{port}"].get_input_port())
     if impact is not None:
         loggers["impact"] = builder.AddSystem(VectorLogSink(3, publish_period=cfg.time_step))
         builder.Connect(impact.GetOutputPort("impact"), loggers["impact"].get_input_port())
     for port in ("torque", "power", "work"):
-        loggers[port] = builder.AddSystem(VectorLogSink(len(driven), publish_period=1 / 1000))
+        loggers[port] = builder.AddSystem(VectorLogSink(len(driven), publish_period=cfg.log_period))
         builder.Connect(joint_power.GetOutputPort(port), loggers[port].get_input_port())
     audit = None
     if cfg.energy_audit:
@@ -319,9 +321,17 @@ def build_swing_diagram(trial: Trial, club: ClubSpec | str | None = None, config
             loggers[f"audit.{port}"] = builder.AddSystem(VectorLogSink(audit.GetOutputPort(port).size(),
                                                                        publish_period=period))
             builder.Connect(audit.GetOutputPort(port), loggers[f"audit.{port}"].get_input_port())
-    loggers["state"] = builder.AddSystem(VectorLogSink(plant.num_multibody_states(), publish_period=1 / 1000))
+    from .systems.hand_forces import HandWrenches
+    hand_wrenches = builder.AddSystem(HandWrenches(plant, plant.GetJointByName("lead_hand_club_tx", ci), bushings["r"]))
+    hand_wrenches.set_name("hand_wrenches")
+    builder.Connect(plant.get_state_output_port(), hand_wrenches.GetInputPort("state"))
+    builder.Connect(plant.get_reaction_forces_output_port(), hand_wrenches.GetInputPort("reaction_forces"))
+    for port in ("lead_on_hand", "trail_on_hand"):
+        loggers[f"hands.{port}"] = builder.AddSystem(VectorLogSink(9, publish_period=cfg.log_period))
+        builder.Connect(hand_wrenches.GetOutputPort(port), loggers[f"hands.{port}"].get_input_port())
+    loggers["state"] = builder.AddSystem(VectorLogSink(plant.num_multibody_states(), publish_period=cfg.log_period))
     builder.Connect(plant.get_state_output_port(), loggers["state"].get_input_port())
-    loggers["actuation"] = builder.AddSystem(VectorLogSink(plant.num_actuated_dofs(), publish_period=1 / 1000))
+    loggers["actuation"] = builder.AddSystem(VectorLogSink(plant.num_actuated_dofs(), publish_period=cfg.log_period))
     builder.Connect(plant.get_net_actuation_output_port(), loggers["actuation"].get_input_port())
     if meshcat is not None:
         from pydrake.visualization import AddDefaultVisualization

@@ -24,6 +24,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 
 from .anthropometry import Subject
+from .errors import ModelError
 from .golfer import GRAVITY, GolferModel
 from .newton_euler import NewtonEuler, pinocchio_model
 
@@ -262,12 +263,15 @@ def swing_checks(trial, club=None) -> list:
     """The swing diagram on ``trial``'s downswing (top to just before the
     head reaches the ball): kinematic verification (tracking, paper section
     3.1), the energy balance, the vertical ground reaction against
-    m (g + a_com,z), both feet loaded, and eq. 19's work against the integral
-    of T dtheta/dt. Uses the trial's own subject."""
+    m (g + a_com,z), both feet loaded, eq. 19's work against the integral
+    of T dtheta/dt, and our Newton-Euler on the simulated golfer (with the
+    ground's and the club's wrenches as the plant applied them) against the
+    diagram's driving torques. Uses the trial's own subject."""
     from pydrake.systems.analysis import Simulator
     from .diagram import build_swing_diagram, initial_context
     from .systems.energy_audit import energy_balance
-    sd = build_swing_diagram(trial, club=club)
+    from .diagram import DiagramConfig
+    sd = build_swing_diagram(trial, club=club, config=DiagramConfig(log_period=DiagramConfig().time_step))
     t0, t1 = trial.events["top"], trial.events["impact"] - 0.008
     sim = Simulator(sd.diagram, initial_context(sd, t0))
     sim.AdvanceTo(t1)
@@ -320,4 +324,77 @@ def swing_checks(trial, club=None) -> list:
     rows.append(_row(f"swing ({club_name}): eq. 19 work against the integral of T dtheta/dt, worst DOF "
                      f"({sd.joint_power.dof_names[i]}; largest downswing work {scale:.1f} J)",
                      float(w19[i]), float(wint[i]), 0.01 * scale, "J"))
+    # Our Newton-Euler on the simulated golfer, with the ground's and the club's wrenches, against the
+    # diagram's driving torques (the paper's analysis run on the simulation).
+    res, _ = compare_inverse_dynamics(sd, sim, trial, t0 + 0.02, t1)
+    major = {d: v for d, v in res.items() if d.rsplit("_", 1)[0] in MAJOR_JOINTS}
+    worst = max(major, key=lambda d: major[d][0] / major[d][1])
+    rows.append(_row(f"swing ({club_name}): Newton-Euler on the simulated golfer against the diagram's torques, "
+                     f"worst RMS / peak of the major joints ({worst}, peak {major[worst][1]:.1f} N m)",
+                     major[worst][0] / major[worst][1], 0.0, 0.02, "1"))
+    weight = GolferModel.build(trial.to_subject()).total_mass * GRAVITY
+    free = max((res[f"pelvis_t{c_}"][0] for c_ in "xyz"))
+    rows.append(_row(f"swing ({club_name}): Newton-Euler's residual force on the unactuated pelvis translation "
+                     f"(RMS, worst axis) / body weight", free / weight, 0.0, 0.01, "1"))
     return rows
+
+
+MAJOR_JOINTS = ("lumbar", "thoracic", "shoulder_l", "wrist_l", "wrist_r")
+
+
+def compare_inverse_dynamics(sd, sim, trial, t_from: float, t_to: float):
+    """Our Newton-Euler on the simulated golfer against the swing diagram's
+    driving torques, step by step, on a run whose loggers log every plant
+    step (``DiagramConfig(log_period=time_step)``).
+
+    For the step from t_{k-1} to t_k the inverse dynamics takes the state at
+    t_{k-1}, the discrete plant's acceleration (v_k - v_{k-1}) / h, and as
+    external wrenches the ground's on each foot and the club's on each hand
+    as the plant applied them over that step (the lead hand's connection
+    reaction reported at t_k; the explicit trail bushing's force from the
+    state at t_{k-1}). Returns ({DOF: [RMS difference, peak |simulated
+    torque|]}, (first, last) step time); the unactuated pelvis translations
+    compare against zero."""
+    c = sim.get_context()
+    h = sd.config.time_step
+
+    def log(name):
+        L = sd.loggers[name].FindLog(c)
+        return L.sample_times(), L.data()
+
+    ts, X = log("state")
+    plant, gi = sd.plant, sd.golfer
+    nq = plant.num_positions()
+    golfer = GolferModel.build(trial.to_subject())
+    names = golfer.dof_names()
+    k = np.nonzero((ts > t_from) & (ts <= t_to))[0]
+    k = k[k >= 1]
+    if len(k) == 0 or not np.allclose(ts[k] - ts[k - 1], h, rtol=1e-6):
+        raise ModelError("compare_inverse_dynamics needs loggers that log every plant step "
+                         "(DiagramConfig(log_period=time_step))")
+    q, qd, qdd = {}, {}, {}
+    for d in names:
+        j = plant.GetJointByName(d, gi)
+        q[d] = X[j.position_start(), k - 1]
+        qd[d] = X[nq + j.velocity_start(), k - 1]
+        qdd[d] = (X[nq + j.velocity_start(), k] - X[nq + j.velocity_start(), k - 1]) / h
+    ext = {}
+    lead_side = "l" if trial.handedness == "right" else "r"
+    feet = {"lead": f"foot_{lead_side}", "trail": f"foot_{'r' if lead_side == 'l' else 'l'}"}
+    for side, body in feet.items():
+        _, F = log(f"grf.{side}")
+        _, M = log(f"grf.{side}_moment")
+        ext[body] = (F[:, k].T, np.zeros((len(k), 3)), M[:, k].T)
+    _, WL = log("hands.lead_on_hand")
+    _, WT = log("hands.trail_on_hand")
+    ext["hand_l"] = (WL[0:3, k].T, WL[3:6, k].T, WL[6:9, k].T)
+    ext["hand_r"] = (WT[0:3, k - 1].T, WT[3:6, k - 1].T, WT[6:9, k - 1].T)
+    tau = NewtonEuler(golfer).solve(q, qd, qdd, external=ext).tau
+    _, U = log("actuation")
+    act = {plant.get_joint_actuator(a).joint().name(): plant.get_joint_actuator(a).input_start()
+           for a in plant.GetJointActuatorIndices(gi)}
+    out = {}
+    for d in names:
+        u = U[act[d], k] if d in act else np.zeros(len(k))
+        out[d] = [float(np.sqrt(np.mean((tau[d] - u) ** 2))), float(np.max(np.abs(u)))]
+    return out, (float(ts[k[0]]), float(ts[k[-1]]))

@@ -5,7 +5,10 @@ Outputs: ``lead`` and ``trail``, the summed point-contact forces of the
 ground on each foot's sole spheres (a right-handed golfer's lead foot is the
 left one), and ``total`` their sum; ``lead_cop`` and ``trail_cop``, each
 foot's centre of pressure on the ground (m, world; the vertical-force
-weighted mean of its contact points, NaN while the foot is unloaded).
+weighted mean of its contact points, NaN while the foot is unloaded);
+``lead_moment`` and ``trail_moment``, the moment of each foot's contact
+forces about the origin (N m, world), so that (force, origin, moment) is
+the ground's whole wrench on the foot.
 """
 
 from __future__ import annotations
@@ -29,11 +32,14 @@ class GroundReaction(LeafSystem):
         self.DeclareVectorOutputPort("total", 3, lambda c, o: o.SetFromVector(sum(self._forces(c)[:2])))
         self.DeclareVectorOutputPort("lead_cop", 3, lambda c, o: o.SetFromVector(self._forces(c)[2]))
         self.DeclareVectorOutputPort("trail_cop", 3, lambda c, o: o.SetFromVector(self._forces(c)[3]))
+        self.DeclareVectorOutputPort("lead_moment", 3, lambda c, o: o.SetFromVector(self._forces(c)[4]))
+        self.DeclareVectorOutputPort("trail_moment", 3, lambda c, o: o.SetFromVector(self._forces(c)[5]))
 
     def _forces(self, context):
         cr = self._cr.Eval(context)
         f = {self._lead: np.zeros(3), self._trail: np.zeros(3)}
         m = {self._lead: np.zeros(3), self._trail: np.zeros(3)}  # sum of f_z * contact point
+        mo = {self._lead: np.zeros(3), self._trail: np.zeros(3)}  # moment about the world origin
         for i in range(cr.num_point_pair_contacts()):
             info = cr.point_pair_contact_info(i)
             a, b = info.bodyA_index(), info.bodyB_index()
@@ -46,5 +52,6 @@ class GroundReaction(LeafSystem):
                 continue
             f[b] = f[b] + f_foot
             m[b] = m[b] + f_foot[2] * info.contact_point()
+            mo[b] = mo[b] + np.cross(info.contact_point(), f_foot)
         cop = {k: (m[k] / f[k][2] if f[k][2] > 1e-6 else np.full(3, np.nan)) for k in f}
-        return f[self._lead], f[self._trail], cop[self._lead], cop[self._trail]
+        return f[self._lead], f[self._trail], cop[self._lead], cop[self._trail], mo[self._lead], mo[self._trail]

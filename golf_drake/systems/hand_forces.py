@@ -118,3 +118,47 @@ class HandClubForces(LeafSystem):
         Vt = V[self._C_body]
         v_t = Vt.translational() + np.cross(Vt.rotational(), X_WCt.translation() - X[self._C_body].translation())
         out.SetFromVector([Fl @ v_l + Ft @ v_t + (Tl + Tt) @ w])
+
+
+class HandWrenches(LeafSystem):
+    """The club's wrench on each hand, as the plant applies it, for inverse
+    dynamics of the golfer alone (external wrenches at the hands).
+
+    Inputs: ``state`` (the plant's [q; v]) and ``reaction_forces`` (the
+    plant's joint reaction forces, abstract).
+    Outputs, each [force (3), point (3), moment (3)], world frame (N, m, N m):
+    ``lead_on_hand``: minus the reaction that the hand exerts on the first
+    link of the lead hand's six-joint connection, at that joint's frame (the
+    discrete plant reports the reaction of the step that ended at the
+    current state); ``trail_on_hand``: the trail bushing's force on its
+    frame on the hand, at that frame's origin, from the current state (the
+    force the explicit bushing applies over the next step)."""
+
+    def __init__(self, plant, lead_first_joint, trail_bushing):
+        super().__init__()
+        self._plant = plant
+        self._pc = plant.CreateDefaultContext()
+        self._joint = lead_first_joint
+        self._bushing = trail_bushing
+        self._state = self.DeclareVectorInputPort("state", plant.num_multibody_states())
+        self._rf = self.DeclareAbstractInputPort("reaction_forces", plant.get_reaction_forces_output_port().Allocate())
+        self.DeclareVectorOutputPort("lead_on_hand", 9, self._lead)
+        self.DeclareVectorOutputPort("trail_on_hand", 9, self._trail)
+
+    def _set(self, context):
+        self._plant.SetPositionsAndVelocities(self._pc, self._state.Eval(context))
+
+    def _lead(self, context, out: BasicVector):
+        self._set(context)
+        F = self._rf.Eval(context)[int(self._joint.index())]
+        X = self._joint.frame_on_child().CalcPoseInWorld(self._pc)
+        R = X.rotation().matrix()
+        out.SetFromVector(np.concatenate([-R @ F.translational(), X.translation(), -R @ F.rotational()]))
+
+    def _trail(self, context, out: BasicVector):
+        self._set(context)
+        # Drake returns the bushing's spatial force on A expressed in frame A.
+        F = self._bushing.CalcBushingSpatialForceOnFrameA(self._pc)
+        X = self._bushing.frameA().CalcPoseInWorld(self._pc)
+        R = X.rotation().matrix()
+        out.SetFromVector(np.concatenate([R @ F.translational(), X.translation(), R @ F.rotational()]))
