@@ -104,12 +104,15 @@ class InverseDynamicsResult:
     N for the pelvis translations). ``force`` and ``moment``: by joint name,
     the force (N) and the moment about the joint centre (N m) that the parent
     exerts on the child, in world components (n, 3); ``moment_proximal``: the
-    same moment in the parent body's axes."""
+    same moment in the parent body's axes. ``kinematics``: by body name,
+    (R_WB (n, 3, 3), p_WBo (n, 3), angular velocity (n, 3), angular
+    acceleration (n, 3), acceleration of the body origin (n, 3)), world."""
 
     tau: dict
     force: dict
     moment: dict
     moment_proximal: dict
+    kinematics: dict = None
 
 
 class NewtonEuler:
@@ -263,7 +266,9 @@ class NewtonEuler:
             moment_prox[j] = np.einsum("nji,nj->ni", R_par, nmom[b.name])
             for name, u in zip(names, rot_axes):
                 tau[name] = np.einsum("ni,ni->n", nmom[b.name], u)
-        return InverseDynamicsResult(tau=tau, force=force, moment=moment, moment_proximal=moment_prox)
+        kinematics = {b.name: (R[b.name], p[b.name], w[b.name], wd[b.name], a[b.name]) for b in self.bodies}
+        return InverseDynamicsResult(tau=tau, force=force, moment=moment, moment_proximal=moment_prox,
+                                     kinematics=kinematics)
 
 
 def pinocchio_model(golfer: GolferModel):
