@@ -312,6 +312,22 @@ def swing_checks(trial, club=None) -> list:
     worst = max(rms, key=rms.get)
     rows.append(_row(f"swing ({club_name}): kinematic verification, worst RMS tracking error ({worst})",
                      rms[worst], 0.0, 0.1, "deg"))
+    # Rates and accelerations (paper section 3.1): the simulated against the splines', RMS over peak.
+    nq = plant.num_positions()
+    h = sd.config.time_step
+    iv = np.array([nq + plant.GetJointByName(names[int(s_)], gi).velocity_start() for s_ in sel])
+    v_des = np.array([sd.q_spline.derivative(1).value(t).ravel() for t in ts[mm]]).T
+    idx = np.nonzero(mm)[0]
+    a_sim = (x[iv][:, idx] - x[iv][:, idx - 1]) / h  # the step that ended at each sample (its mid-time)
+    a_des_mid = np.array([sd.q_spline.derivative(2).value(t - 0.5 * h).ravel() for t in ts[mm]]).T
+    for label, sim_, des, unit in (("rates", x[iv][:, mm], v_des, "deg/s"), ("accelerations", a_sim, a_des_mid, "deg/s^2")):
+        ang = [i for i, s_ in enumerate(sel) if names[int(s_)].rsplit("_", 1)[0] in MAJOR_JOINTS]
+        rel = {names[int(sel[i])]: float(np.sqrt(np.mean((sim_[i] - des[i]) ** 2)) / max(np.max(np.abs(des[i])), 1e-9))
+               for i in ang}
+        w_ = max(rel, key=rel.get)
+        rows.append(_row(f"swing ({club_name}): kinematic verification, worst RMS error of the major joints' {label} "
+                         f"over their peak ({w_})", rel[w_], 0.0, 0.01 if label == "rates" else 0.05, "1"))
+
     # Eq. 19 (sum of T d theta per step) against the trapezoid of T dtheta/dt at 1 kHz.
     tw, W = log("work")
     tp, P = log("power")
