@@ -75,5 +75,34 @@ def main(n_frames: int = 500, repeats: int = 3) -> None:
           f"max |ours - Drake| {np.abs(ours - drake).max():.2e}, max |ours - Pinocchio| {np.abs(ours - pino).max():.2e} N m")
 
 
+def scaling(sizes=(50, 500, 5000)) -> None:
+    """Our call's cost against the number of frames: a fixed Python cost
+    per call plus a per-frame cost (the part that vectorising buys)."""
+    tr = Trial.load("default")
+    golfer = GolferModel.build(tr.to_subject())
+    names = golfer.dof_names()
+    sp = CubicSpline(tr.time, tr.q[names].to_numpy(), axis=0)
+    ne = NewtonEuler(golfer)
+    rows = []
+    for n in sizes:
+        t = np.linspace(tr.time[0], tr.time[-1], n)
+        Q, Qd, Qdd = sp(t), sp(t, 1), sp(t, 2)
+        q = {d: Q[:, i] for i, d in enumerate(names)}
+        qd = {d: Qd[:, i] for i, d in enumerate(names)}
+        qdd = {d: Qdd[:, i] for i, d in enumerate(names)}
+        best = np.inf
+        for _ in range(5):
+            t0 = time.perf_counter()
+            ne.solve(q, qd, qdd)
+            best = min(best, time.perf_counter() - t0)
+        rows.append((n, best))
+    print("ours against frame count: " + ", ".join(f"{n} frames {1e3 * b:.2f} ms ({1e6 * b / n:.1f} us/frame)"
+                                                   for n, b in rows))
+    (n0, b0), (n1, b1) = rows[0], rows[-1]
+    per = (b1 - b0) / (n1 - n0)
+    print(f"  fixed cost per call about {1e3 * (b0 - per * n0):.1f} ms, marginal cost {1e6 * per:.1f} us/frame")
+
+
 if __name__ == "__main__":
     main()
+    scaling()
