@@ -1,0 +1,101 @@
+"""Markers: a marker set placed on the model, synthetic marker paths, C3D
+round trips through ezc3d, and joint angles by Appendix A."""
+
+import numpy as np
+import pytest
+
+from golf_drake import InputError
+from golf_drake.golfer import GolferModel
+from golf_drake.markers import (MarkerSet, joint_angles_appendix_a, model_triads, read_c3d, synthetic_markers,
+                                write_c3d)
+from golf_drake.trial import Trial
+
+
+@pytest.fixture(scope="module")
+def setup():
+    tr = Trial.load("default")
+    golfer = GolferModel.build(tr.to_subject())
+    ms = model_triads(golfer)
+    t, paths = synthetic_markers(tr, ms)
+    return tr, golfer, ms, t, paths
+
+
+def test_appendix_a_recovers_every_coordinate_from_noise_free_markers(setup):
+    """Markers placed on the model and moved by the default swing give back
+    the swing's coordinates, every DOF, to round-off (the elbows and knees
+    past 90 deg of flexion included)."""
+    tr, golfer, ms, t, paths = setup
+    q = joint_angles_appendix_a(t, paths, ms, golfer)
+    for d in golfer.dof_names():
+        assert np.abs(q[d] - tr.q[d].to_numpy()).max() < 1e-10, d
+
+
+def test_markers_ride_on_their_bodies(setup):
+    """Two markers on one body keep their distance through the swing."""
+    tr, golfer, ms, t, paths = setup
+    d = np.linalg.norm(paths["forearm_l_P"] - paths["forearm_l_D"], axis=1)
+    assert np.ptp(d) < 1e-12 and d[0] > 0.2
+
+
+def test_c3d_round_trip_in_mm(setup, tmp_path):
+    tr, golfer, ms, t, paths = setup
+    f = tmp_path / "swing.c3d"
+    write_c3d(f, t, paths, rate=180.0)
+    t2, p2, rate = read_c3d(f)
+    assert rate == pytest.approx(180.0) and len(t2) == len(t) and set(p2) == set(paths)
+    for lab in paths:  # C3D stores float32 millimetres: about 1e-4 mm here
+        assert np.abs(p2[lab] - paths[lab]).max() < 2e-6
+    assert not list(tmp_path.glob("*.tmp*"))
+
+
+def test_marker_set_yaml_round_trip_and_errors(setup, tmp_path):
+    import yaml
+    _, _, ms, _, _ = setup
+    d = ms.to_dict()
+    back = MarkerSet.from_dict(yaml.safe_load(yaml.safe_dump(d)))
+    assert back.segments == ms.segments and set(back.markers) == set(ms.markers)
+    bad = dict(d, segments=dict(d["segments"], spleen=["pelvis_P", "pelvis_D", "pelvis_Q"]))
+    with pytest.raises(InputError, match="unknown segment 'spleen'"):
+        MarkerSet.from_dict(bad)
+    bad = dict(d, markers=d["markers"] + [d["markers"][0]])
+    with pytest.raises(InputError, match="duplicate marker label"):
+        MarkerSet.from_dict(bad)
+
+
+def test_missing_marker_is_named(setup):
+    tr, golfer, ms, t, paths = setup
+    p = dict(paths)
+    del p["thigh_l_Q"]
+    with pytest.raises(InputError, match="thigh_l_Q"):
+        joint_angles_appendix_a(t, p, ms, golfer)
+
+
+def test_bad_c3d_files(tmp_path, setup):
+    tr, golfer, ms, t, paths = setup
+    empty = tmp_path / "empty.c3d"
+    empty.write_bytes(b"")
+    with pytest.raises(InputError, match="empty"):
+        read_c3d(empty)
+    good = tmp_path / "good.c3d"
+    write_c3d(good, t, paths, rate=180.0)
+    trunc = tmp_path / "trunc.c3d"
+    trunc.write_bytes(good.read_bytes()[:300])
+    with pytest.raises(InputError, match="C3D"):
+        read_c3d(trunc)
+    nan = tmp_path / "nan.c3d"
+    write_c3d(nan, t, {k: np.full_like(v, np.nan) for k, v in paths.items()}, rate=180.0)
+    with pytest.raises(InputError, match="NaN"):
+        read_c3d(nan)
+
+
+def test_shipped_marker_set_is_what_the_generator_writes(setup):
+    ms = MarkerSet.load("model-triads")
+    gen = model_triads()
+    assert ms.segments == gen.segments
+    for k, (b, p) in gen.markers.items():
+        assert ms.markers[k][0] == b and np.allclose(ms.markers[k][1], p, atol=1e-12)
+
+
+def test_unknown_marker_set_is_named():
+    with pytest.raises(InputError, match="paper-27"):
+        MarkerSet.load("paper-27")
