@@ -277,3 +277,80 @@ def read_c3d(path) -> tuple:
     if all(np.all(~np.isfinite(v)) for v in out.values()):
         raise InputError(f"{p}: every marker is NaN (no tracked data)")
     return np.arange(n) / rate, out, rate
+
+
+def joint_angles_ik(time, paths: dict, markerset: MarkerSet, golfer: GolferModel, q_init: dict | None = None,
+                    weights: dict | None = None, tol: float = 1e-9, max_iterations: int = 50) -> tuple:
+    """Model coordinates fitted to all markers frame by frame: weighted
+    least squares of the marker distances (as OpenSim's IK), solved by
+    Levenberg-Marquardt on Drake's kinematics and marker Jacobians, each
+    frame warm-started from the previous one (the first from ``q_init``,
+    default Appendix A's answer). Markers missing (NaN) in a frame are left
+    out of it. Returns (q by DOF name, per-marker residuals (n, n_markers),
+    m, labels)."""
+    import xml.etree.ElementTree as ET
+    from pydrake.multibody.plant import MultibodyPlant
+    from pydrake.multibody.tree import JacobianWrtVariable
+    from .plant_loading import add_sdf
+    names = golfer.dof_names()
+    plant = MultibodyPlant(0.0)
+    add_sdf(plant, ET.tostring(golfer.to_sdf(None), encoding="unicode"), is_text=True)
+    plant.Finalize()
+    pos = markerset.positions_for(golfer)
+    labels = [lab for lab in pos if lab in paths]
+    if not labels:
+        raise InputError("IK: none of the marker set's markers is in the capture")
+    iq = np.array([plant.GetJointByName(d).position_start() for d in names])
+    if q_init is None:
+        q_init = joint_angles_appendix_a(time, paths, markerset, golfer)
+    n, nq = len(time), plant.num_positions()
+    frames = [plant.GetBodyByName(pos[lab][0]).body_frame() for lab in labels]
+    p_B = [pos[lab][1] for lab in labels]
+    wts = np.array([(weights or {}).get(lab, 1.0) for lab in labels])
+    W = plant.world_frame()
+    ctx = plant.CreateDefaultContext()
+
+    def residual_and_jacobian(x, targets, ok):
+        plant.SetPositions(ctx, x)
+        r, J = [], []
+        for j in np.nonzero(ok)[0]:
+            p = frames[j].CalcPoseInWorld(ctx).multiply(p_B[j])
+            sw = math.sqrt(wts[j])
+            r.append(sw * (p - targets[j]))
+            J.append(sw * plant.CalcJacobianTranslationalVelocity(ctx, JacobianWrtVariable.kQDot, frames[j], p_B[j], W, W))
+        return np.concatenate(r), np.vstack(J)
+
+    Q = np.zeros((n, len(names)))
+    resid = np.full((n, len(labels)), np.nan)
+    x = np.zeros(nq)
+    x[iq] = [q_init[d][0] for d in names]
+    for k in range(n):
+        targets = np.array([paths[lab][k] for lab in labels])
+        ok = np.all(np.isfinite(targets), axis=1)
+        if ok.sum() < 3:
+            raise InputError(f"IK: fewer than three markers at t = {time[k]:.4f} s")
+        lam = 1e-6
+        r, J = residual_and_jacobian(x, targets, ok)
+        cost = r @ r
+        for _ in range(max_iterations):
+            H = J.T @ J
+            step = np.linalg.solve(H + lam * (np.diag(np.diag(H)) + 1e-12 * np.eye(nq)), -J.T @ r)
+            x_new = x + step
+            r_new, J_new = residual_and_jacobian(x_new, targets, ok)
+            c_new = r_new @ r_new
+            if c_new < cost:
+                x, r, J, lam = x_new, r_new, J_new, max(lam / 10, 1e-12)
+                done = cost - c_new < tol * max(cost, 1e-12) or np.abs(step).max() < 1e-10
+                cost = c_new
+                if done:
+                    break
+            else:
+                lam *= 10
+                if lam > 1e8:
+                    break
+        Q[k] = x[iq]
+        plant.SetPositions(ctx, x)
+        for j in np.nonzero(ok)[0]:
+            resid[k, j] = np.linalg.norm(frames[j].CalcPoseInWorld(ctx).multiply(p_B[j]) - targets[j])
+    q = {d: Q[:, i] for i, d in enumerate(names)}
+    return q, resid, labels

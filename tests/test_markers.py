@@ -99,3 +99,38 @@ def test_shipped_marker_set_is_what_the_generator_writes(setup):
 def test_unknown_marker_set_is_named():
     with pytest.raises(InputError, match="paper-27"):
         MarkerSet.load("paper-27")
+
+
+def test_ik_fits_noise_free_markers_exactly(setup):
+    from golf_drake.markers import joint_angles_ik
+    tr, golfer, ms, t, paths = setup
+    q, resid, labels = joint_angles_ik(t, paths, ms, golfer)
+    assert np.nanmax(resid) < 1e-6  # m (issue: below 2 mm RMS)
+    for d in golfer.dof_names():
+        assert np.abs(q[d] - tr.q[d].to_numpy()).max() < 1e-6, d
+
+
+def test_ik_with_one_millimetre_of_noise(setup):
+    """1 mm of marker noise at 180 Hz, a 30 Hz zero-lag Butterworth on the
+    markers, then IK: every coordinate within 0.6 deg RMS of the truth, but
+    the lead shoulder's alpha and gamma, which its beta brings near gimbal
+    lock (its beta reaches 88 deg at the top); the shoulder's rotation itself is within
+    0.6 deg RMS."""
+    from golf_drake.appendix import bryant_matrix, butterworth_derivatives
+    from golf_drake.markers import joint_angles_ik
+    tr, golfer, ms, _, _ = setup
+    t, noisy = synthetic_markers(tr, ms, noise_m=0.001, seed=7)
+    filt = {k: butterworth_derivatives(v, t[1] - t[0], cutoff_hz=30.0)[0] for k, v in noisy.items()}
+    q, resid, _ = joint_angles_ik(t, filt, ms, golfer)
+    for d in golfer.dof_names():
+        e = q[d] - tr.q[d].to_numpy()
+        rms = np.sqrt(np.mean(e ** 2))
+        if d.startswith("pelvis_t"):
+            assert rms < 1e-3, d  # m
+        elif d not in ("shoulder_l_alpha", "shoulder_l_gamma"):
+            assert np.degrees(rms) < 0.6, d
+    Rt = bryant_matrix(*[tr.q[f"shoulder_l_{a}"].to_numpy() for a in ("alpha", "beta", "gamma")])
+    Re = bryant_matrix(*[q[f"shoulder_l_{a}"] for a in ("alpha", "beta", "gamma")])
+    cos = (np.einsum("nji,nji->n", Rt, Re) - 1) / 2
+    geo = np.arccos(np.clip(cos, -1, 1))
+    assert np.degrees(np.sqrt(np.mean(geo ** 2))) < 0.6
