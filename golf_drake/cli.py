@@ -49,6 +49,16 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--until", type=float, default=None, help="stop at this trial time, s (default: the end)")
     r.add_argument("--meshcat", action="store_true", help="also show the run live in Meshcat (prints its URL)")
     r.add_argument("--no-html", action="store_true", help="skip the swing.html recording")
+    k = sp.add_parser("kinematics", help="joint angles from a marker capture (C3D) as a trial")
+    k.add_argument("input", type=Path, help="the capture, a .c3d file")
+    k.add_argument("--markerset", default="model-triads", help="shipped marker set name or a YAML path (default: %(default)s)")
+    k.add_argument("--method", default="ik", choices=("ik", "appendix-a"), help="IK or the paper's Appendix A (default: %(default)s)")
+    _subject_args(k)
+    k.add_argument("--club", default="driver", help="the club swung (default: %(default)s)")
+    k.add_argument("--cutoff", type=float, default=30.0, help="marker low-pass cut-off in Hz, 0 for none (default: %(default)s)")
+    k.add_argument("--max-gap", type=int, default=10, help="longest gap filled, frames (default: %(default)s)")
+    k.add_argument("--events", default=None, help="address,top,impact,finish times in s (default: detected)")
+    k.add_argument("--out", required=True, type=Path, help="trial directory to write")
     v = sp.add_parser("verify", help="the paper's model verification (section 3.2): closed forms and cross-checks")
     v.add_argument("trial", nargs="?", default="default", help="trial for the three-way check (default: %(default)s)")
     v.add_argument("--sex", default=None, help="subject sex (default: the trial's subject)")
@@ -59,6 +69,41 @@ def _parser() -> argparse.ArgumentParser:
     v.add_argument("--json", action="store_true", help="print the checks as JSON instead of a table")
     v.add_argument("--out", required=True, type=Path, help="output directory")
     return ap
+
+
+def cmd_kinematics(a) -> int:
+    from .anthropometry import Subject
+    from .atomic import write_text_atomic
+    from .errors import InputError
+    from .kinematics import kinematics_from_markers
+    from .markers import MarkerSet, read_c3d
+    ms = MarkerSet.load(a.markerset)
+    if a.input.suffix.lower() != ".c3d":
+        raise InputError(f"{a.input}: only C3D input is supported so far")
+    t, paths, rate = read_c3d(a.input)
+    ev = None
+    if a.events:
+        try:
+            vals = [float(x) for x in a.events.split(",")]
+        except ValueError:
+            raise InputError(f"--events must be four times in s, got {a.events!r}") from None
+        if len(vals) != 4:
+            raise InputError(f"--events must be four times (address, top, impact, finish), got {len(vals)}")
+        ev = dict(zip(("address", "top", "impact", "finish"), vals))
+    subject = Subject(sex=a.sex, height=a.height, mass=a.mass, age=a.age, name="capture")
+    t0 = time.perf_counter()
+    trial, report = kinematics_from_markers(t, paths, ms, subject, method=a.method, club=a.club,
+                                            cutoff_hz=a.cutoff or None, max_gap=a.max_gap, events=ev,
+                                            name=Path(a.out).name)
+    report["wall_time_s"] = time.perf_counter() - t0
+    trial.save(a.out)
+    write_text_atomic(Path(a.out) / "kinematics_report.json", json.dumps(report, indent=1) + "\n")
+    r = report["marker_residuals"]
+    print(f"{report['frames']} frames at {report['rate_hz']:.1f} Hz by {a.method} in {report['wall_time_s']:.2f} s"
+          + (f"; marker residuals RMS {1e3 * r['rms_m']:.2f} mm, max {1e3 * r['max_m']:.2f} mm" if r else ""))
+    print("events: " + ", ".join(f"{k} {v:.3f} s" for k, v in trial.events.items()))
+    print(f"wrote {a.out}")
+    return 0
 
 
 def cmd_verify(a) -> int:
@@ -182,7 +227,8 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     try:
         return {"model": cmd_model, "club-test": cmd_club_test, "swing": cmd_swing,
-                "simulate": cmd_simulate, "verify": cmd_verify}[a.command](a)
+                "simulate": cmd_simulate, "verify": cmd_verify,
+                "kinematics": cmd_kinematics}[a.command](a)
     except GolfDrakeError as e:
         print(f"golf-drake: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT

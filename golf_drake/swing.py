@@ -458,6 +458,18 @@ class _Kinematics:
         return self.plant.EvalBodyPoseInWorld(self.context, self.plant.GetBodyByName(body))
 
 
+def grip_frames() -> dict:
+    """Each hand's frame in the club frame (butt origin, Z down the shaft),
+    X_CH by side: both thumbs down the shaft, palms facing each other across
+    it, rolled by GRIP_DIAGONAL about the palm normal, the palm's grip point
+    (GRIP_IN_HAND) on the shaft axis at LEAD/TRAIL_GRIP_FROM_BUTT."""
+    from pydrake.math import RigidTransform, RotationMatrix
+    R_CH = RotationMatrix(np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])).multiply(
+        RotationMatrix.MakeYRotation(GRIP_DIAGONAL))
+    return {side: RigidTransform(R_CH, np.array([0.0, 0.0, zg]) - R_CH.multiply(GRIP_IN_HAND))
+            for side, zg in (("l", LEAD_GRIP_FROM_BUTT), ("r", TRAIL_GRIP_FROM_BUTT))}
+
+
 def generate_swing(subject: Subject | None = None, club: ClubSpec | str = "driver",
                    params: SwingParams | None = None, rate: float = 180.0, name: str = "synthetic") -> SwingResult:
     """Generate a right-handed swing for ``subject`` with ``club``.
@@ -505,11 +517,7 @@ def generate_swing(subject: Subject | None = None, club: ClubSpec | str = "drive
     L_reach = L_arm
 
     # The grip (see X_CH below) fixes where each wrist sits in the club frame.
-    R_CH = RotationMatrix(np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]])).multiply(
-        RotationMatrix.MakeYRotation(GRIP_DIAGONAL))
-    X_CH = {}
-    for side, zg in (("l", LEAD_GRIP_FROM_BUTT), ("r", TRAIL_GRIP_FROM_BUTT)):
-        X_CH[side] = RigidTransform(R_CH, np.array([0.0, 0.0, zg]) - R_CH.multiply(GRIP_IN_HAND))
+    X_CH = grip_frames()
     g_L = LEAD_GRIP_FROM_BUTT
     p_GW_C = X_CH["l"].translation() - np.array([0.0, 0.0, g_L])  # lead grip point -> lead wrist, club axes
 

@@ -134,3 +134,60 @@ def test_ik_with_one_millimetre_of_noise(setup):
     cos = (np.einsum("nji,nji->n", Rt, Re) - 1) / 2
     geo = np.arccos(np.clip(cos, -1, 1))
     assert np.degrees(np.sqrt(np.mean(geo ** 2))) < 0.6
+
+
+def test_kinematics_command_round_trip(tmp_path, setup, capsys):
+    """Synthetic swing -> markers with 1 mm noise at 180 Hz -> C3D ->
+    golf-drake kinematics (IK) -> a trial: its coordinates near the truth
+    (0.6 deg RMS, the lead shoulder's gimbal pair aside), the events found
+    from the lead hand, and a report with the residuals."""
+    import json
+    from golf_drake.cli import main
+    tr, golfer, ms, _, _ = setup
+    t, noisy = synthetic_markers(tr, ms, noise_m=0.001, seed=3)
+    f = tmp_path / "swing.c3d"
+    write_c3d(f, t, noisy, rate=180.0)
+    out = tmp_path / "recovered"
+    assert main(["kinematics", str(f), "--out", str(out)]) == 0
+    rec = Trial.load(out)
+    for d in golfer.dof_names():
+        if d.startswith("pelvis_t") or d in ("shoulder_l_alpha", "shoulder_l_gamma"):
+            continue
+        rms = np.degrees(np.sqrt(np.mean((rec.q[d].to_numpy() - tr.q[d].to_numpy()) ** 2)))
+        assert rms < 0.6, d
+    assert abs(rec.events["impact"] - tr.events["impact"]) <= 1.5 / 180  # within two samples of the truth
+    assert abs(rec.events["top"] - tr.events["top"]) < 0.05
+    rep = json.loads((out / "kinematics_report.json").read_text())
+    assert rep["marker_residuals"]["rms_m"] < 0.0015 and "shoulder_l" in rep["gimbal_lock_proximity"]
+
+
+def _c3d_with(tmp_path, setup, edit):
+    tr, golfer, ms, t, paths = setup
+    p = {k: v.copy() for k, v in paths.items()}
+    edit(p)
+    f = tmp_path / "edited.c3d"
+    write_c3d(f, t, p, rate=180.0)
+    return f
+
+
+@pytest.mark.parametrize("edit, needle", [
+    (lambda p: p.pop("shank_r_Q"), "shank_r_Q"),
+    (lambda p: p["thigh_l_D"].__setitem__(slice(100, 140), np.nan), "gap of 40 frames"),
+])
+def test_kinematics_bad_captures_exit_2(tmp_path, setup, capsys, edit, needle):
+    from golf_drake.cli import main
+    f = _c3d_with(tmp_path, setup, edit)
+    assert main(["kinematics", str(f), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and needle in err, err
+    assert not (tmp_path / "o").exists()
+
+
+def test_short_gaps_are_filled(tmp_path, setup):
+    from golf_drake.kinematics import fill_gaps
+    tr, golfer, ms, t, paths = setup
+    p = {k: v.copy() for k, v in paths.items()}
+    p["forearm_r_D"][150:155] = np.nan
+    q, filled = fill_gaps(t, p, ["forearm_r_D"])
+    assert filled == {"forearm_r_D": 5}
+    assert np.abs(q["forearm_r_D"][150:155] - paths["forearm_r_D"][150:155]).max() < 1e-4  # m: a smooth path
