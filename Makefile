@@ -41,6 +41,7 @@ bench: setup
 	$(PY) benchmarks/bench_club.py
 	$(PY) benchmarks/bench_shaft_formulation.py
 	$(PY) benchmarks/bench_inverse_dynamics.py
+	$(PY) benchmarks/bench_kinematics.py
 	$(PY) benchmarks/bench_swing.py
 
 clean:

@@ -50,7 +50,7 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--meshcat", action="store_true", help="also show the run live in Meshcat (prints its URL)")
     r.add_argument("--no-html", action="store_true", help="skip the swing.html recording")
     k = sp.add_parser("kinematics", help="joint angles from a marker capture (C3D) as a trial")
-    k.add_argument("input", type=Path, help="the capture, a .c3d file")
+    k.add_argument("input", type=Path, help="the capture, a .c3d or OpenSim .trc file")
     k.add_argument("--markerset", default="model-triads", help="shipped marker set name or a YAML path (default: %(default)s)")
     k.add_argument("--method", default="ik", choices=("ik", "appendix-a"), help="IK or the paper's Appendix A (default: %(default)s)")
     _subject_args(k)
@@ -76,11 +76,12 @@ def cmd_kinematics(a) -> int:
     from .atomic import write_text_atomic
     from .errors import InputError
     from .kinematics import kinematics_from_markers
-    from .markers import MarkerSet, read_c3d
+    from .markers import MarkerSet, read_c3d, read_trc
     ms = MarkerSet.load(a.markerset)
-    if a.input.suffix.lower() != ".c3d":
-        raise InputError(f"{a.input}: only C3D input is supported so far")
-    t, paths, rate = read_c3d(a.input)
+    suffix = a.input.suffix.lower()
+    if suffix not in (".c3d", ".trc"):
+        raise InputError(f"{a.input}: unknown capture format (give a .c3d or .trc file)")
+    t, paths, rate = (read_c3d if suffix == ".c3d" else read_trc)(a.input)
     ev = None
     if a.events:
         try:

@@ -354,3 +354,63 @@ def joint_angles_ik(time, paths: dict, markerset: MarkerSet, golfer: GolferModel
             resid[k, j] = np.linalg.norm(frames[j].CalcPoseInWorld(ctx).multiply(p_B[j]) - targets[j])
     q = {d: Q[:, i] for i, d in enumerate(names)}
     return q, resid, labels
+
+
+def read_trc(path) -> tuple:
+    """(time, paths in m, rate) from an OpenSim TRC file (tab-separated:
+    a header with DataRate and Units, a row of marker names, a row of
+    X1/Y1/Z1 labels, then Frame#, Time and three columns per marker)."""
+    p = Path(path)
+    if not p.exists() or p.stat().st_size == 0:
+        raise InputError(f"{p}: missing or empty TRC file")
+    lines = p.read_text().splitlines()
+    if len(lines) < 6:
+        raise InputError(f"{p}: too short for a TRC file (header, names, axes, data)")
+    keys, vals = lines[1].split("\t"), lines[2].split("\t")
+    head = dict(zip([k.strip() for k in keys], [v.strip() for v in vals]))
+    try:
+        rate = float(head.get("DataRate", head.get("CameraRate")))
+    except (TypeError, ValueError):
+        raise InputError(f"{p}: no DataRate in the TRC header") from None
+    if not (math.isfinite(rate) and rate > 0):
+        raise InputError(f"{p}: data rate {rate!r} Hz is not positive")
+    unit = head.get("Units", "mm").lower()
+    scale = {"mm": 1e-3, "m": 1.0, "cm": 1e-2}.get(unit)
+    if scale is None:
+        raise InputError(f"{p}: unit {unit!r} is not a length (mm, cm or m)")
+    names = [x.strip() for x in lines[3].split("\t")[2:] if x.strip()]
+    if len(set(names)) != len(names):
+        raise InputError(f"{p}: duplicate marker labels {', '.join(sorted({x for x in names if names.count(x) > 1}))}")
+    rows = []
+    for i, line in enumerate(lines[5:], start=6):
+        if not line.strip():
+            continue
+        cells = line.split("\t")
+        try:
+            rows.append([float(c) if c.strip() else np.nan for c in cells[1:2 + 3 * len(names)]])
+        except ValueError:
+            raise InputError(f"{p}: line {i} holds something that is not a number") from None
+    data = np.array(rows)
+    if data.ndim != 2 or data.shape[1] != 1 + 3 * len(names):
+        raise InputError(f"{p}: data rows do not have three columns per marker ({len(names)} markers)")
+    time = data[:, 0]
+    paths = {lab: data[:, 1 + 3 * j: 4 + 3 * j] * scale for j, lab in enumerate(names)}
+    return time - time[0], paths, rate
+
+
+def write_trc(path, time, paths: dict, rate: float) -> None:
+    """Marker paths (m) as an OpenSim TRC file in mm (temporary name, then rename)."""
+    from .atomic import write_text_atomic
+    labels = list(paths)
+    n = len(time)
+    out = ["PathFileType\t4\t(X/Y/Z)\t" + Path(path).name,
+           "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames",
+           f"{rate:g}\t{rate:g}\t{n}\t{len(labels)}\tmm\t{rate:g}\t1\t{n}",
+           "Frame#\tTime\t" + "\t\t\t".join(labels),
+           "\t\t" + "\t".join(f"X{j + 1}\tY{j + 1}\tZ{j + 1}" for j in range(len(labels))), ""]
+    for k in range(n):
+        vals = []
+        for lab in labels:
+            vals += ["" if not np.isfinite(x) else repr(float(x) * 1000.0) for x in paths[lab][k]]
+        out.append(f"{k + 1}\t{float(time[k])!r}\t" + "\t".join(vals))
+    write_text_atomic(Path(path), "\n".join(out) + "\n")

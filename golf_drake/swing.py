@@ -849,5 +849,23 @@ def write_default_trial(directory=None) -> object:
     and save it as a trial; returns the :class:`SwingResult`."""
     from .trial import TRIALS_DIR
     res = generate_swing(Subject(), "driver", SwingParams(), name=DEFAULT_TRIAL)
-    res.trial.save(directory or (TRIALS_DIR / DEFAULT_TRIAL), fmt="csv")
+    d = directory or (TRIALS_DIR / DEFAULT_TRIAL)
+    res.trial.save(d, fmt="csv")
+    write_default_markers(res.trial, d)
     return res
+
+
+DEFAULT_MARKER_NOISE = 0.001  # m, 1 mm: the order of a good optical system's marker noise
+DEFAULT_MARKER_SEED = 0
+
+
+def write_default_markers(trial, directory) -> None:
+    """The trial's synthetic capture, ``markers.c3d``: the shipped
+    model-triads marker set on the model at the trial's 180 Hz, with
+    seeded 1 mm Gaussian noise (``golf-drake kinematics`` turns it back into
+    a trial)."""
+    from pathlib import Path
+    from .markers import MarkerSet, synthetic_markers, write_c3d
+    t, paths = synthetic_markers(trial, MarkerSet.load("model-triads"), noise_m=DEFAULT_MARKER_NOISE,
+                                 seed=DEFAULT_MARKER_SEED)
+    write_c3d(Path(directory) / "markers.c3d", t, paths, rate=trial.rate)

@@ -191,3 +191,41 @@ def test_short_gaps_are_filled(tmp_path, setup):
     q, filled = fill_gaps(t, p, ["forearm_r_D"])
     assert filled == {"forearm_r_D": 5}
     assert np.abs(q["forearm_r_D"][150:155] - paths["forearm_r_D"][150:155]).max() < 1e-4  # m: a smooth path
+
+
+def test_trc_round_trip_and_errors(tmp_path, setup):
+    from golf_drake.markers import read_trc, write_trc
+    tr, golfer, ms, t, paths = setup
+    f = tmp_path / "swing.trc"
+    write_trc(f, t, paths, rate=180.0)
+    t2, p2, rate = read_trc(f)
+    assert rate == 180.0 and len(t2) == len(t)
+    assert max(np.abs(p2[k] - paths[k]).max() for k in paths) < 1e-12
+    text = f.read_text().splitlines()
+    bad = tmp_path / "bad_unit.trc"
+    bad.write_text("\n".join([text[0], text[1], text[2].replace("\tmm\t", "\tdeg\t")] + text[3:]) + "\n")
+    with pytest.raises(InputError, match="not a length"):
+        read_trc(bad)
+    zero = tmp_path / "zero_rate.trc"
+    zero.write_text("\n".join([text[0], text[1], "0" + text[2][3:]] + text[3:]) + "\n")
+    with pytest.raises(InputError, match="not positive"):
+        read_trc(zero)
+    dup = tmp_path / "dup.trc"
+    names = text[3].split("\t")
+    names[5] = names[2]
+    dup.write_text("\n".join(text[:3] + ["\t".join(names)] + text[4:]) + "\n")
+    with pytest.raises(InputError, match="duplicate marker labels"):
+        read_trc(dup)
+
+
+def test_c3d_with_a_unit_that_is_not_a_length(tmp_path, setup):
+    import ezc3d
+    tr, golfer, ms, t, paths = setup
+    f = tmp_path / "good.c3d"
+    write_c3d(f, t, {k: paths[k] for k in list(paths)[:3]}, rate=180.0)
+    c = ezc3d.c3d(str(f))
+    c["parameters"]["POINT"]["UNITS"]["value"] = ["deg"]
+    g = tmp_path / "deg.c3d"
+    c.write(str(g))
+    with pytest.raises(InputError, match="not a length"):
+        read_c3d(g)

@@ -89,6 +89,8 @@ def test_default_trial_is_what_the_generator_writes(tmp_path):
     for f in ("joint_angles.csv", "trial.yaml"):
         assert (tmp_path / "default" / f).read_text() == (TRIALS_DIR / "default" / f).read_text(), \
             f"trials/default/{f} is stale: run `make trials`"
+    assert (tmp_path / "default" / "markers.c3d").read_bytes() == (TRIALS_DIR / "default" / "markers.c3d").read_bytes(), \
+        "trials/default/markers.c3d is stale: run `make trials`"
 
 
 def test_both_hands_hold_one_rigid_club_and_the_feet_stay_planted(default):
