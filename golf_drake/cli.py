@@ -57,6 +57,8 @@ def _parser() -> argparse.ArgumentParser:
     k.add_argument("--club", default="driver", help="the club swung (default: %(default)s)")
     k.add_argument("--cutoff", type=float, default=30.0, help="marker low-pass cut-off in Hz, 0 for none (default: %(default)s)")
     k.add_argument("--max-gap", type=int, default=10, help="longest gap filled, frames (default: %(default)s)")
+    k.add_argument("--up", default="z", help="the lab axis that points up: x, y, z, -x, ... (default: %(default)s)")
+    k.add_argument("--target", default="y", help="the lab axis that points towards the target (default: %(default)s)")
     k.add_argument("--events", default=None, help="address,top,impact,finish times in s (default: detected)")
     k.add_argument("--out", required=True, type=Path, help="trial directory to write")
     v = sp.add_parser("verify", help="the paper's model verification (section 3.2): closed forms and cross-checks")
@@ -81,7 +83,9 @@ def cmd_kinematics(a) -> int:
     suffix = a.input.suffix.lower()
     if suffix not in (".c3d", ".trc"):
         raise InputError(f"{a.input}: unknown capture format (give a .c3d or .trc file)")
+    from .markers import to_model_frame
     t, paths, rate = (read_c3d if suffix == ".c3d" else read_trc)(a.input)
+    paths = to_model_frame(paths, a.up, a.target)
     ev = None
     if a.events:
         try:

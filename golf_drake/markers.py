@@ -414,3 +414,31 @@ def write_trc(path, time, paths: dict, rate: float) -> None:
             vals += ["" if not np.isfinite(x) else repr(float(x) * 1000.0) for x in paths[lab][k]]
         out.append(f"{k + 1}\t{float(time[k])!r}\t" + "\t".join(vals))
     write_text_atomic(Path(path), "\n".join(out) + "\n")
+
+
+AXES_BY_NAME = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}
+
+
+def lab_rotation(up: str = "z", target: str = "y") -> np.ndarray:
+    """R_ML: lab coordinates to model coordinates. The model's frame has Z
+    up, +Y towards the target and X = Y x Z (from the golfer towards the
+    ball); ``up`` and ``target`` name the lab axes (x, y, z, -x, ...) that
+    point up and towards the target."""
+    def axis(s):
+        s = s.strip().lower()
+        sign = -1.0 if s.startswith("-") else 1.0
+        key = s.lstrip("+-")
+        if key not in AXES_BY_NAME:
+            raise InputError(f"lab axis {s!r} is not one of x, y, z (with an optional sign)")
+        return sign * np.array(AXES_BY_NAME[key])
+    z, y = axis(up), axis(target)
+    if abs(z @ y) > 0.5:
+        raise InputError(f"the up axis ({up}) and the target axis ({target}) must differ")
+    x = np.cross(y, z)
+    return np.vstack([x, y, z])
+
+
+def to_model_frame(paths: dict, up: str = "z", target: str = "y") -> dict:
+    """Marker paths from the lab frame into the model's (see lab_rotation)."""
+    R = lab_rotation(up, target)
+    return {k: np.asarray(v, float) @ R.T for k, v in paths.items()}

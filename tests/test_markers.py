@@ -229,3 +229,24 @@ def test_c3d_with_a_unit_that_is_not_a_length(tmp_path, setup):
     c.write(str(g))
     with pytest.raises(InputError, match="not a length"):
         read_c3d(g)
+
+
+def test_a_y_up_lab_gives_the_same_trial(tmp_path, setup, capsys):
+    """The same capture expressed in a Y-up lab whose X points towards the
+    target: with --up y --target x the recovered coordinates are the same."""
+    from golf_drake.cli import main
+    from golf_drake.markers import lab_rotation
+    tr, golfer, ms, t, paths = setup
+    R_ML = lab_rotation("y", "x")
+    lab = {k: v @ R_ML for k, v in paths.items()}  # p_lab = R_ML^T p_model
+    write_c3d(tmp_path / "z.c3d", t, paths, rate=180.0)
+    write_c3d(tmp_path / "y.c3d", t, lab, rate=180.0)
+    assert main(["kinematics", str(tmp_path / "z.c3d"), "--method", "appendix-a", "--cutoff", "0",
+                 "--events", "0.2,1.04,1.3,1.5", "--out", str(tmp_path / "z")]) == 0
+    assert main(["kinematics", str(tmp_path / "y.c3d"), "--method", "appendix-a", "--cutoff", "0", "--up", "y",
+                 "--target", "x", "--events", "0.2,1.04,1.3,1.5", "--out", str(tmp_path / "y")]) == 0
+    a, b = Trial.load(tmp_path / "z"), Trial.load(tmp_path / "y")
+    assert np.abs(a.q.to_numpy() - b.q.to_numpy()).max() < 1e-5  # float32 mm in the files
+    assert np.abs(a.q.to_numpy() - tr.q.to_numpy()).max() < 1e-4
+    assert main(["kinematics", str(tmp_path / "y.c3d"), "--up", "y", "--target", "y", "--out", str(tmp_path / "o")]) == 2
+    assert "must differ" in capsys.readouterr().err
