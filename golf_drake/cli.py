@@ -59,6 +59,8 @@ def _parser() -> argparse.ArgumentParser:
     k.add_argument("--max-gap", type=int, default=10, help="longest gap filled, frames (default: %(default)s)")
     k.add_argument("--up", default="z", help="the lab axis that points up: x, y, z, -x, ... (default: %(default)s)")
     k.add_argument("--target", default="y", help="the lab axis that points towards the target (default: %(default)s)")
+    k.add_argument("--handedness", default="right", choices=("right", "left"),
+                   help="a left-handed capture is mirrored into the right-handed model (default: %(default)s)")
     k.add_argument("--events", default=None, help="address,top,impact,finish times in s (default: detected)")
     k.add_argument("--out", required=True, type=Path, help="trial directory to write")
     v = sp.add_parser("verify", help="the paper's model verification (section 3.2): closed forms and cross-checks")
@@ -86,6 +88,9 @@ def cmd_kinematics(a) -> int:
     from .markers import to_model_frame
     t, paths, rate = (read_c3d if suffix == ".c3d" else read_trc)(a.input)
     paths = to_model_frame(paths, a.up, a.target)
+    if a.handedness == "left":
+        from .markers import mirror_left_handed
+        paths = mirror_left_handed(paths)
     ev = None
     if a.events:
         try:

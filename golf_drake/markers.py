@@ -442,3 +442,26 @@ def to_model_frame(paths: dict, up: str = "z", target: str = "y") -> dict:
     """Marker paths from the lab frame into the model's (see lab_rotation)."""
     R = lab_rotation(up, target)
     return {k: np.asarray(v, float) @ R.T for k, v in paths.items()}
+
+
+def mirror_left_handed(paths: dict) -> dict:
+    """A left-handed golfer's capture (already in the model frame) as the
+    mirror-image right-handed swing the model drives: positions reflected
+    through the plane that holds the up axis and the golfer-to-ball
+    direction (y -> -y, so the target, which a left-hander faces the other
+    way along the line, lies at +Y again), and every side-specific label
+    swapped (``_l`` <-> ``_r``) so the lead side is the left one."""
+    def swap(label):
+        for a, b in (("_l_", "_r_"), ("_r_", "_l_")):
+            if a in label:
+                return label.replace(a, b)
+        for a, b in (("_l", "_r"), ("_r", "_l")):
+            if label.endswith(a):
+                return label[: -len(a)] + b
+        return label
+    out = {}
+    for lab, p in paths.items():
+        q = np.asarray(p, float).copy()
+        q[:, 1] = -q[:, 1]
+        out[swap(lab)] = q
+    return out

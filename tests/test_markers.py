@@ -250,3 +250,19 @@ def test_a_y_up_lab_gives_the_same_trial(tmp_path, setup, capsys):
     assert np.abs(a.q.to_numpy() - tr.q.to_numpy()).max() < 1e-4
     assert main(["kinematics", str(tmp_path / "y.c3d"), "--up", "y", "--target", "y", "--out", str(tmp_path / "o")]) == 2
     assert "must differ" in capsys.readouterr().err
+
+
+def test_a_left_handed_capture_mirrors_into_the_same_swing(tmp_path, setup, capsys):
+    """The default (right-handed) swing's capture, mirrored into a
+    left-hander's (y -> -y, left and right labels swapped), comes back as
+    the same trial with --handedness left."""
+    from golf_drake.cli import main
+    from golf_drake.markers import mirror_left_handed
+    tr, golfer, ms, t, paths = setup
+    lefty = mirror_left_handed(paths)  # the mirror is its own inverse
+    assert set(lefty) == set(paths) and np.allclose(lefty["hand_r_D"][:, 1], -paths["hand_l_D"][:, 1])
+    write_c3d(tmp_path / "lefty.c3d", t, lefty, rate=180.0)
+    assert main(["kinematics", str(tmp_path / "lefty.c3d"), "--handedness", "left", "--method", "appendix-a",
+                 "--cutoff", "0", "--events", "0.2,1.04,1.3,1.5", "--out", str(tmp_path / "o")]) == 0
+    rec = Trial.load(tmp_path / "o")
+    assert np.abs(rec.q.to_numpy() - tr.q.to_numpy()).max() < 1e-4
