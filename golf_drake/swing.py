@@ -38,6 +38,7 @@ from .club import ClubSpec
 from .errors import InputError, ModelError, require
 
 DEG = math.pi / 180.0
+REFERENCE_STATURE = 1.823  # m, the Table 1 average golfer the swing parameters are written for
 BALL_RADIUS = 0.02135  # m, Rules of Golf minimum diameter 42.67 mm (USGA/R&A Equipment Rules, App. III)
 
 
@@ -167,6 +168,8 @@ class SwingParams:
     # Shoulders a little open at address: stands in for the trail scapula's
     # protraction, which a model without a shoulder girdle cannot make.
     thorax_turn_address: float = -15 * DEG
+    # The lengths below are for the Table 1 average golfer (1.823 m) and scale
+    # with stature (generate_swing), so a smaller golfer flexes and hinges alike.
     knee_drop: float = 0.06  # mid-hip lowered from standing at address (knee flex)
     hips_back: float = 0.07  # mid-hip moved back from over the ankles at address
     ball_forward: float = 0.03  # ball ahead of the stance centre (towards the target)
@@ -496,6 +499,12 @@ def generate_swing(subject: Subject | None = None, club: ClubSpec | str = "drive
 
     kin = _Kinematics(subject)
     plant = kin.plant
+    # Set-up lengths scale with stature (they are given for the 1.823 m golfer).
+    k_h = subject.height / REFERENCE_STATURE
+    if k_h != 1.0:
+        from dataclasses import replace
+        p = replace(p, knee_drop=p.knee_drop * k_h, hips_back=p.hips_back * k_h, ball_forward=p.ball_forward * k_h,
+                    sway_top=p.sway_top * k_h, sway_impact=p.sway_impact * k_h)
     chans = body_channels(p)
     body_q = prescribed_q(chans, t, ev)
 
@@ -744,6 +753,11 @@ def generate_swing(subject: Subject | None = None, club: ClubSpec | str = "drive
     ball[2] = max(ball[2], BALL_RADIUS)
 
     diag = swing_diagnostics(kin, Q, t, X, spec, ev, plane.n)
+    g_pre = diag["kinematic_vertical_grf_over_weight"].get("address_to_impact")
+    if g_pre is not None and g_pre["min"] < 0.0:
+        raise ModelError(f"swing: the generated kinematics would lift the golfer off the ground "
+                         f"{-1e3 * g_pre['min_time_rel_impact']:.0f} ms before impact (vertical ground force "
+                         f"{g_pre['min']:.2f} body weights); the swing parameters do not suit this golfer")
     # Head and grip speed at the exact impact time, from the analytic club path.
     h_ = 1e-5
     Xpm = club_poses(np.array([ev["impact"] - h_, ev["impact"] + h_]))[0]

@@ -161,3 +161,14 @@ def test_the_trial_keeps_the_feet_loaded_to_impact(default):
 def test_the_trial_keeps_the_feet_loaded_in_the_follow_through(default):
     tr, _ = default
     assert tr.extra["diagnostics"]["kinematic_vertical_grf_over_weight"]["impact_to_end"]["min"] > 0.0
+
+
+def test_a_swing_that_would_lift_the_golfer_is_refused(capsys, tmp_path):
+    """For a 1.60 m / 55 kg woman the generated downswing's kinematics would
+    need the ground to pull (m (g + a_com,z) < 0): a one-line error, exit 2,
+    no trial written (a known limit of the generator, README)."""
+    from golf_drake.cli import main
+    assert main(["swing", "--sex", "female", "--height", "1.60", "--mass", "55", "--out", str(tmp_path / "t")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "lift the golfer off the ground" in err
+    assert not (tmp_path / "t").exists()
