@@ -183,6 +183,7 @@ class SwingParams:
     # Turns at the finish event (None: each brakes evenly from its impact speed).
     pelvis_turn_finish: Optional[float] = None
     thorax_turn_finish: Optional[float] = None
+    pelvis_rise_impact: float = 0.01  # mid-hip height at impact above its address height
     sway_top: float = -0.01  # mid-hip along the target line at the top
     sway_impact: float = 0.03
     # Arm and club in the swing plane.
@@ -257,7 +258,7 @@ def body_channels(p: SwingParams) -> dict:
     return {
         "pelvis_tx": still(-p.hips_back, **pel),
         "pelvis_ty": Channel(0.0, p.sway_top, p.sway_impact, **pel),
-        "pelvis_tz": Channel(-p.knee_drop, -p.knee_drop + 0.005, -p.knee_drop + 0.01, **pel),
+        "pelvis_tz": Channel(-p.knee_drop, -p.knee_drop + 0.005, -p.knee_drop + p.pelvis_rise_impact, **pel),
         # Physical pelvis angles, turned into Bryant angles by pelvis_bryant():
         # the pelvis turns about the vertical, not about its own tilted axis.
         "pelvis_list": still(0.0, **pel),
@@ -504,7 +505,8 @@ def generate_swing(subject: Subject | None = None, club: ClubSpec | str = "drive
     if k_h != 1.0:
         from dataclasses import replace
         p = replace(p, knee_drop=p.knee_drop * k_h, hips_back=p.hips_back * k_h, ball_forward=p.ball_forward * k_h,
-                    sway_top=p.sway_top * k_h, sway_impact=p.sway_impact * k_h)
+                    sway_top=p.sway_top * k_h, sway_impact=p.sway_impact * k_h,
+                    pelvis_rise_impact=p.pelvis_rise_impact * k_h)
     chans = body_channels(p)
     body_q = prescribed_q(chans, t, ev)
 

@@ -145,6 +145,7 @@ extra:
     side_bend_impact: 0.5235987755982988
     pelvis_turn_finish: null
     thorax_turn_finish: null
+    pelvis_rise_impact: 0.01
     sway_top: -0.01
     sway_impact: 0.03
     lead_arm_reach_address: 0.97
