@@ -266,3 +266,15 @@ def test_a_left_handed_capture_mirrors_into_the_same_swing(tmp_path, setup, caps
                  "--cutoff", "0", "--events", "0.2,1.04,1.3,1.5", "--out", str(tmp_path / "o")]) == 0
     rec = Trial.load(tmp_path / "o")
     assert np.abs(rec.q.to_numpy() - tr.q.to_numpy()).max() < 1e-4
+
+
+def test_the_readme_marker_set_example_is_valid():
+    import yaml
+    from pathlib import Path
+    txt = (Path(__file__).parents[1] / "README.md").read_text()
+    i = txt.index("name: model-triads")
+    d = yaml.safe_load(txt[i:txt.index("```", i)])
+    ms = MarkerSet.from_dict(d)
+    shipped = MarkerSet.load("model-triads")
+    for lab in ("forearm_l_P", "forearm_l_D", "forearm_l_Q"):
+        assert np.allclose(ms.markers[lab][1], shipped.markers[lab][1], atol=5e-4)
