@@ -8,10 +8,8 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy.interpolate import CubicSpline
-
 from golf_drake.golfer import GolferModel
-from golf_drake.newton_euler import NewtonEuler, pinocchio_model
+from golf_drake.newton_euler import NewtonEuler, pinocchio_model, splined_state
 from golf_drake.trial import Trial
 from golf_drake.verify import drake_plant
 
@@ -23,11 +21,8 @@ def main(n_frames: int = 500, repeats: int = 3) -> None:
     golfer = GolferModel.build(tr.to_subject())
     names = golfer.dof_names()
     t = np.linspace(tr.time[0], tr.time[-1], n_frames)
-    sp = CubicSpline(tr.time, tr.q[names].to_numpy(), axis=0)
-    Q, Qd, Qdd = sp(t), sp(t, 1), sp(t, 2)
-    q = {d: Q[:, i] for i, d in enumerate(names)}
-    qd = {d: Qd[:, i] for i, d in enumerate(names)}
-    qdd = {d: Qdd[:, i] for i, d in enumerate(names)}
+    q, qd, qdd = splined_state(tr, names, t)
+    Q, Qd, Qdd = (np.column_stack([x[d] for d in names]) for x in (q, qd, qdd))
 
     ne = NewtonEuler(golfer)
     best = {}
@@ -81,15 +76,10 @@ def scaling(sizes=(50, 500, 5000)) -> None:
     tr = Trial.load("default")
     golfer = GolferModel.build(tr.to_subject())
     names = golfer.dof_names()
-    sp = CubicSpline(tr.time, tr.q[names].to_numpy(), axis=0)
     ne = NewtonEuler(golfer)
     rows = []
     for n in sizes:
-        t = np.linspace(tr.time[0], tr.time[-1], n)
-        Q, Qd, Qdd = sp(t), sp(t, 1), sp(t, 2)
-        q = {d: Q[:, i] for i, d in enumerate(names)}
-        qd = {d: Qd[:, i] for i, d in enumerate(names)}
-        qdd = {d: Qdd[:, i] for i, d in enumerate(names)}
+        q, qd, qdd = splined_state(tr, names, np.linspace(tr.time[0], tr.time[-1], n))
         best = np.inf
         for _ in range(5):
             t0 = time.perf_counter()

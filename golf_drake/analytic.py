@@ -28,7 +28,7 @@ import numpy as np
 from .club import ClubModel, ClubSpec
 from .errors import require
 from .golfer import GRAVITY, GolferModel
-from .newton_euler import NewtonEuler, _cross, _mv
+from .newton_euler import NewtonEuler, _cross, _mv, splined_state
 
 
 @dataclass
@@ -52,18 +52,13 @@ def analytic_pipeline(trial, club: ClubSpec | str | None = None, lead_share: flo
     ``ground``: optional measured wrenches, foot body name -> (force (n, 3),
     point (n, 3), moment (n, 3)), world frame, N, m, N m."""
     from pydrake.math import RigidTransform
-    from scipy.interpolate import CubicSpline
     require(0.0 <= lead_share <= 1.0, f"lead_share must be within 0-1, got {lead_share!r}")
     spec = club if isinstance(club, ClubSpec) else ClubSpec.load(club or trial.club)
     golfer = GolferModel.build(trial.to_subject())
     names = golfer.dof_names()
     trial.validate(dof_names=names)
     t = trial.time if time is None else np.asarray(time, float)
-    sp = CubicSpline(trial.time, trial.q[names].to_numpy(), axis=0)
-    Q, Qd, Qdd = sp(t), sp(t, 1), sp(t, 2)
-    q = {d: Q[:, i] for i, d in enumerate(names)}
-    qd = {d: Qd[:, i] for i, d in enumerate(names)}
-    qdd = {d: Qdd[:, i] for i, d in enumerate(names)}
+    q, qd, qdd = splined_state(trial, names, t)
     ne = NewtonEuler(golfer)
     kin = ne.solve(q, qd, qdd).kinematics
     n = len(t)

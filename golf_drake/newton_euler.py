@@ -45,6 +45,17 @@ from .errors import InputError
 from .golfer import AXES, BRYANT, GRAVITY, R_WS, GolferModel
 
 
+def splined_state(trial, names, time=None) -> tuple:
+    """The trial's coordinates, rates and accelerations at ``time`` (default:
+    its samples) from cubic splines through its samples (not-a-knot ends),
+    as dicts by DOF name: the inputs of :meth:`NewtonEuler.solve`."""
+    from scipy.interpolate import CubicSpline
+    t = trial.time if time is None else np.asarray(time, float)
+    sp = CubicSpline(trial.time, trial.q[list(names)].to_numpy(), axis=0)
+    Q, Qd, Qdd = sp(t), sp(t, 1), sp(t, 2)
+    return tuple({d: M[:, i] for i, d in enumerate(names)} for M in (Q, Qd, Qdd))
+
+
 def _rot(axis: int, a: np.ndarray) -> np.ndarray:
     """Rotation matrices (n, 3, 3) about a coordinate axis by angles a (n,)."""
     c, s = np.cos(a), np.sin(a)

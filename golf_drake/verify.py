@@ -26,7 +26,7 @@ import numpy as np
 from .anthropometry import Subject
 from .errors import ModelError
 from .golfer import GRAVITY, GolferModel
-from .newton_euler import NewtonEuler, pinocchio_model
+from .newton_euler import NewtonEuler, pinocchio_model, splined_state
 
 
 def drake_plant(golfer: GolferModel):
@@ -202,15 +202,11 @@ def harmonic_checks(golfer: GolferModel, plant=None, amplitude=0.8, frequency_hz
 def three_way_checks(golfer: GolferModel, trial, plant=None) -> list:
     """Newton-Euler, Drake and Pinocchio on every sample of ``trial``'s cubic splines."""
     import pinocchio as pin
-    from scipy.interpolate import CubicSpline
     plant = plant or drake_plant(golfer)
     names = golfer.dof_names()
-    sp = CubicSpline(trial.time, trial.q[names].to_numpy(), axis=0)
     t = trial.time
-    Q, Qd, Qdd = sp(t), sp(t, 1), sp(t, 2)
-    q = {d: Q[:, i] for i, d in enumerate(names)}
-    qd = {d: Qd[:, i] for i, d in enumerate(names)}
-    qdd = {d: Qdd[:, i] for i, d in enumerate(names)}
+    q, qd, qdd = splined_state(trial, names)
+    Q, Qd, Qdd = (np.column_stack([x[d] for d in names]) for x in (q, qd, qdd))
     ne = NewtonEuler(golfer).solve(q, qd, qdd).tau
     model, _ = pinocchio_model(golfer)
     data = model.createData()
